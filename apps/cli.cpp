@@ -62,7 +62,10 @@ dp::Options MakeOptions(const problems::PowertrainProblem& problem, const SolveF
   dp::Options o = problem.DefaultOptions();
   if (flags.interpolation == "linear") o.interpolation = dp::Interpolation::kLinear;
   if (flags.interpolation == "nearest") o.interpolation = dp::Interpolation::kNearest;
-  if (flags.forward == "interpolate") o.forward = dp::ForwardMode::kInterpolatePolicy;
+  if (flags.forward == "interpolate" || flags.forward == "interpolate-policy") {
+    o.forward = dp::ForwardMode::kInterpolatePolicy;
+  }
+  if (flags.exact_final_stages >= 0) o.exact_final_stages = flags.exact_final_stages;
   if (flags.forward == "reoptimize") o.forward = dp::ForwardMode::kReoptimize;
   if (flags.boundary == "none") o.boundary = dp::Boundary::kNone;
   if (flags.boundary == "line") o.boundary = dp::Boundary::kLine;
@@ -87,8 +90,8 @@ void Progress::Update(int done, int total) {
   const int width = 40;
   const int filled = static_cast<int>(static_cast<double>(width) * done / total);
   std::fprintf(stderr, "\r[%.*s%*s] %3d%% %5.1f s", filled,
-               "========================================", width - filled, "",
-               100 * done / total, elapsed);
+               "========================================", width - filled, "", 100 * done / total,
+               elapsed);
   std::fflush(stderr);
 }
 

@@ -28,9 +28,10 @@ struct SolveFlags {
   std::string config;
   int state_points = 0;
   int input_points = 0;
-  std::string boundary;       // "" = the problem's default
-  std::string interpolation;  // "" = the problem's default
-  std::string forward;        // "" = the problem's default
+  std::string boundary;         // "" = the problem's default
+  std::string interpolation;    // "" = the problem's default
+  std::string forward;          // "" = the problem's default
+  int exact_final_stages = -1;  // -1 = the default
   int threads = 0;
   std::string out;
   double auto_grid = 0.0;  // > 0: refine the grids until the cost changes by less than this

@@ -28,8 +28,12 @@ void AddProblemFlags(CLI::App* cmd, dpem::cli::SolveFlags& f) {
   cmd->add_option("--interp", f.interpolation, "cost-to-go between grid points")
       ->check(CLI::IsMember({"linear", "nearest"}));
   cmd->add_option("--forward", f.forward,
-                  "forward simulation: interpolate the policy or re-optimize")
-      ->check(CLI::IsMember({"interpolate", "reoptimize"}));
+                  "forward simulation: re-optimize (the default) or interpolate the policy")
+      ->check(CLI::IsMember({"interpolate", "interpolate-policy", "reoptimize"}));
+  cmd->add_option("--exact-final-stages", f.exact_final_stages,
+                  "forward run: the last N stages (0-3, default 2) chosen by exact enumeration, so "
+                  "that the run lands in the final box whenever some input sequence does")
+      ->check(CLI::Range(0, 3));
   cmd->add_option("--threads", f.threads, "threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet,-q", f.quiet, "print nothing but errors");
 }

@@ -24,7 +24,8 @@ std::string Line(const char* label, const char* format, double value) {
 std::string FormatSummary(const problems::Summary& s) {
   std::string out = s.problem + " on " + s.cycle + " (" + s.controller + "): " +
                     (s.status == dp::Status::kOptimal ? "optimal" : dp::ToString(s.status)) + "\n";
-  if (s.status != dp::Status::kOptimal) return out + "  " + s.message + "\n";
+  if (!dp::HasTrajectory(s.status)) return out + "  " + s.message + "\n";
+  if (s.status != dp::Status::kOptimal) out += "  " + s.message + "\n";
   out += Line("distance", "%.3f km", s.distance_km);
   out += Line("fuel", "%.4f kg", s.fuel_kg);
   out += Line("fuel", "%.3f l/100 km", s.fuel_l_per_100km);

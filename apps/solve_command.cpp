@@ -77,13 +77,17 @@ int RunSolve(const SolveFlags& flags) {
     j["options"]["boundary"] = dp::ToString(options.boundary);
     if (!refinement_report.empty()) j["options"]["auto_grid_tolerance"] = flags.auto_grid;
     WriteResults(dir / "summary.json", j.dump(2) + "\n");
-    if (solution.status == dp::Status::kOptimal) {
+    if (dp::HasTrajectory(solution.status)) {
       WriteResults(dir / "trajectory.csv", problems::TrajectoryCsv(cycle, solution.trajectory));
     }
     if (!flags.quiet) std::printf("wrote %s and trajectory.csv\n", (dir / "summary.json").c_str());
   }
   if (solution.status == dp::Status::kInfeasible) {
     std::fprintf(stderr, "dpem: infeasible: %s\n", solution.message.c_str());
+    return kInfeasible;
+  }
+  if (solution.status == dp::Status::kFinalConstraintViolated) {
+    std::fprintf(stderr, "dpem: final constraint violated: %s\n", solution.message.c_str());
     return kInfeasible;
   }
   return kOptimal;

@@ -18,3 +18,10 @@ if(TARGET dpem::sdp)
   target_link_libraries(sdp_example PRIVATE dpem::sdp)
   dpem_configure_target(sdp_example)
 endif()
+
+# The guide to boundary methods and forward runs: errors and whether the final box is met.
+if(TARGET dpem::problems)
+  add_executable(final_constraints final_constraints.cpp)
+  target_link_libraries(final_constraints PRIVATE dpem::problems)
+  dpem_configure_target(final_constraints)
+endif()

@@ -7,16 +7,20 @@ namespace dpem::dp::detail {
 
 PolicyController::PolicyController(const Problem& problem,
                                    std::shared_ptr<const PolicyTable> policy,
-                                   Interpolation interpolation,
+                                   const Options& options,
                                    std::shared_ptr<const BoundaryLines> lines)
     : problem_(problem),
       policy_(std::move(policy)),
-      interpolation_(interpolation),
+      interpolation_(options.interpolation),
       lines_(std::move(lines)),
-      locator_(problem.grid, interpolation, 0.0),
+      locator_(problem.grid, options.interpolation, 0.0),
+      final_stages_(problem, options.exact_final_stages, options.maximize ? -1.0 : 1.0),
       cell_(static_cast<std::size_t>(problem.grid.dims())),
       t_(static_cast<std::size_t>(problem.grid.dims())),
-      values_(static_cast<std::size_t>(problem.inputs.dims())) {}
+      values_(static_cast<std::size_t>(problem.inputs.dims())),
+      rollout_x_(static_cast<std::size_t>(problem.grid.dims())),
+      rollout_u_(static_cast<std::size_t>(problem.inputs.dims())),
+      exact_u_(static_cast<std::size_t>(problem.inputs.dims())) {}
 
 bool PolicyController::GridCorners(int k, std::span<const double> x) {
   const int n = problem_.grid.dims();
@@ -64,8 +68,50 @@ bool PolicyController::LineCorners(int k, double x) {
   return true;
 }
 
+bool PolicyController::Rollout(int k, std::span<const double> x, StageEvaluator& evaluator,
+                               bool* lands, double* cost) {
+  const int64_t fallbacks = fallbacks_;  // the rollout's own fallbacks are not the run's
+  std::copy(x.begin(), x.end(), rollout_x_.begin());
+  double total = 0.0;
+  bool ok = true;
+  for (int j = k; j < problem_.num_stages && ok; ++j) {
+    ok = DecideByPolicy(problem_.StageAt(j), rollout_x_, evaluator, rollout_u_);
+    if (!ok) break;
+    const StageEvaluation& e = evaluator.EvaluateOne(j, rollout_x_, rollout_u_);
+    ok = e.feasible[0] != 0;
+    total += e.cost[0];
+    for (std::size_t i = 0; i < rollout_x_.size(); ++i) rollout_x_[i] = e.x_next[i][0];
+  }
+  fallbacks_ = fallbacks;
+  if (!ok) return false;
+  total += final_stages_.TerminalCost(rollout_x_.data());
+  if (!std::isfinite(total)) return false;
+  *lands = final_stages_.BoxDistance(rollout_x_.data()) <= 0.0;
+  *cost = final_stages_.cost_sign() * total;
+  return true;
+}
+
 bool PolicyController::Decide(const Stage& stage, std::span<const double> x,
                               StageEvaluator& evaluator, std::span<double> u) {
+  if (!final_stages_.Applies(stage.k)) return DecideByPolicy(stage, x, evaluator, u);
+  // The last stages: the policy's own path where it lands in the box and no sequence of grid
+  // inputs does better (its interpolated inputs may lie between the grid's), else the best
+  // sequence of grid inputs.
+  bool policy_lands = false;
+  double policy_cost = 0.0;
+  const bool policy_ok = Rollout(stage.k, x, evaluator, &policy_lands, &policy_cost);
+  const FinalStagesSearch::Choice exact = final_stages_.Decide(stage.k, x, evaluator, exact_u_);
+  if (policy_ok && policy_lands && (!exact.lands || policy_cost <= exact.cost)) {
+    return DecideByPolicy(stage, x, evaluator, u);
+  }
+  if (!exact.feasible) return DecideByPolicy(stage, x, evaluator, u);
+  if (!exact.lands) ++fallbacks_;
+  std::copy(exact_u_.begin(), exact_u_.end(), u.begin());
+  return true;
+}
+
+bool PolicyController::DecideByPolicy(const Stage& stage, std::span<const double> x,
+                                      StageEvaluator& evaluator, std::span<double> u) {
   const int m = problem_.inputs.dims();
   corners_.clear();
   if (lines_ == nullptr) {
@@ -92,7 +138,8 @@ bool PolicyController::Decide(const Stage& stage, std::span<const double> x,
     for (int j = 0; j < m; ++j) {
       const Input& in = problem_.inputs.input(j);
       if (in.discrete || interpolation_ == Interpolation::kNearest || total_weight <= 0.0) continue;
-      u[static_cast<std::size_t>(j)] += c.weight / total_weight * values_[static_cast<std::size_t>(j)];
+      u[static_cast<std::size_t>(j)] +=
+          c.weight / total_weight * values_[static_cast<std::size_t>(j)];
     }
   }
   // Discrete inputs (and every input with nearest neighbour) come from the heaviest corner.
@@ -118,19 +165,33 @@ bool PolicyController::Decide(const Stage& stage, std::span<const double> x,
   return false;
 }
 
-ReoptimizingController::ReoptimizingController(const Problem& problem, const Options& options,
+ReoptimizingController::ReoptimizingController(const Problem& problem,
+                                               std::shared_ptr<const Problem> minimized,
+                                               const Options& options,
                                                std::shared_ptr<const CostToGoTables> tables,
                                                std::shared_ptr<const CostToGoTables> level_set,
                                                std::shared_ptr<const BoundaryLines> lines)
     : problem_(problem),
+      minimized_(std::move(minimized)),
       tables_(std::move(tables)),
       level_set_(std::move(level_set)),
       lines_(std::move(lines)),
-      minimizer_(problem, options) {}
+      cost_sign_(options.maximize ? -1.0 : 1.0),
+      signed_costs_(cost_sign_ < 0.0 ? static_cast<std::size_t>(problem.inputs.num_combinations())
+                                     : 0),
+      minimizer_(minimized_ ? *minimized_ : problem, options),
+      final_stages_(problem, options.exact_final_stages, cost_sign_) {}
 
 bool ReoptimizingController::Decide(const Stage& stage, std::span<const double> x,
                                     StageEvaluator& evaluator, std::span<double> u) {
   const int k = stage.k;
+  if (final_stages_.Applies(k)) {
+    // The last stages by exact enumeration; since the regular choice is one of the sequences it
+    // enumerates, this is never worse, and lands in the box whenever some sequence does.
+    const FinalStagesSearch::Choice exact = final_stages_.Decide(k, x, evaluator, u);
+    if (exact.feasible && !exact.lands) ++fallbacks_;
+    return exact.feasible;
+  }
   const StageEvaluation& e = evaluator.EvaluateGrid(k, x, /*with_signals=*/false);
   const bool use_line = lines_ != nullptr && k + 1 < problem_.num_stages;
   if (use_line) next_line_ = LineStage::At(*lines_, k + 1);
@@ -139,9 +200,13 @@ bool ReoptimizingController::Decide(const Stage& stage, std::span<const double> 
   x_next_ptrs_.clear();
   for (const auto& v : e.x_next) x_next_ptrs_.push_back(v.data());
   // The same choice as the backward sweep's at a node (for the level set: the cheapest input
-  // whose next V is <= 0, else the one of least V).
-  const NodeResult r =
-      minimizer_.Minimize(x_next_ptrs_.data(), e.cost.data(), e.feasible.data(), 0, e.size);
+  // whose next V is <= 0, else the one of least V), on the costs the sweep minimized.
+  const double* cost = e.cost.data();
+  if (cost_sign_ < 0.0) {
+    for (int64_t c = 0; c < e.size; ++c) signed_costs_[static_cast<std::size_t>(c)] = -cost[c];
+    cost = signed_costs_.data();
+  }
+  const NodeResult r = minimizer_.Minimize(x_next_ptrs_.data(), cost, e.feasible.data(), 0, e.size);
   if (r.combination != PolicyTable::kInfeasible) {
     if (minimizer_.level_set() && r.level > 0.0) ++fallbacks_;
     problem_.inputs.CombinationValues(r.combination, u.data());

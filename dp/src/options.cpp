@@ -48,6 +48,19 @@ std::string Options::Validate() const {
     e << "Options.block_pairs: expected at least 1, got " << block_pairs;
     return e.str();
   }
+  if (final_constraint != FinalConstraint::kContinuous &&
+      final_constraint != FinalConstraint::kNodes) {
+    return "Options.final_constraint: expected kContinuous or kNodes";
+  }
+  if (final_constraint == FinalConstraint::kNodes && boundary == Boundary::kLine) {
+    return "Options.final_constraint: the boundary line (line) places its lines on the continuous "
+           "final box; use final_constraint = continuous with it, or boundary none or levelset "
+           "with nodes";
+  }
+  if (exact_final_stages < 0 || exact_final_stages > 3) {
+    e << "Options.exact_final_stages: expected 0 (off) to 3 stages, got " << exact_final_stages;
+    return e.str();
+  }
   if (memory_limit_bytes < 0) {
     e << "Options.memory_limit_bytes: expected 0 (automatic) or a positive count, got "
       << memory_limit_bytes;
@@ -56,9 +69,7 @@ std::string Options::Validate() const {
   return "";
 }
 
-const char* ToString(Interpolation v) {
-  return v == Interpolation::kLinear ? "linear" : "nearest";
-}
+const char* ToString(Interpolation v) { return v == Interpolation::kLinear ? "linear" : "nearest"; }
 
 const char* ToString(ForwardMode v) {
   return v == ForwardMode::kInterpolatePolicy ? "interpolate-policy" : "reoptimize";
@@ -78,12 +89,22 @@ const char* ToString(Boundary v) {
   return "unknown";
 }
 
+const char* ToString(FinalConstraint v) {
+  return v == FinalConstraint::kContinuous ? "continuous" : "nodes";
+}
+
 const char* ToString(Status status) {
   switch (status) {
-    case Status::kOptimal: return "optimal";
-    case Status::kInfeasible: return "infeasible";
-    case Status::kInvalidInput: return "invalid_input";
-    case Status::kTooLarge: return "too_large";
+    case Status::kOptimal:
+      return "optimal";
+    case Status::kInfeasible:
+      return "infeasible";
+    case Status::kFinalConstraintViolated:
+      return "final_constraint_violated";
+    case Status::kInvalidInput:
+      return "invalid_input";
+    case Status::kTooLarge:
+      return "too_large";
   }
   return "unknown";
 }

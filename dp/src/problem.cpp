@@ -27,8 +27,8 @@ std::string Problem::Validate() const {
     return e.str();
   }
   if (model->num_inputs() != inputs.dims()) {
-    e << "Problem.inputs: the model has " << model->num_inputs() << " inputs but "
-      << inputs.dims() << " are given";
+    e << "Problem.inputs: the model has " << model->num_inputs() << " inputs but " << inputs.dims()
+      << " are given";
     return e.str();
   }
   if (num_stages < 1) {
@@ -46,17 +46,16 @@ std::string Problem::Validate() const {
   }
   if (!exogenous_names.empty() &&
       static_cast<Eigen::Index>(exogenous_names.size()) != exogenous.cols()) {
-    e << "Problem.exogenous_names: " << exogenous_names.size() << " names for "
-      << exogenous.cols() << " columns";
+    e << "Problem.exogenous_names: " << exogenous_names.size() << " names for " << exogenous.cols()
+      << " columns";
     return e.str();
   }
   const Eigen::Index n = grid.dims();
   for (const auto* bound : {&state_lower, &state_upper}) {
     if (bound->size() == 0) continue;
     if (bound->rows() != num_stages + 1 || bound->cols() != n) {
-      e << (bound == &state_lower ? "Problem.state_lower" : "Problem.state_upper")
-        << ": expected " << num_stages + 1 << " x " << n << " (stages 0..N by states), got "
-        << Shape(*bound);
+      e << (bound == &state_lower ? "Problem.state_lower" : "Problem.state_upper") << ": expected "
+        << num_stages + 1 << " x " << n << " (stages 0..N by states), got " << Shape(*bound);
       return e.str();
     }
     if (bound->hasNaN()) {
@@ -76,12 +75,35 @@ std::string Problem::Validate() const {
       }
     }
   }
+  const Eigen::Index m = inputs.dims();
+  for (const auto* bound : {&input_lower, &input_upper}) {
+    const char* field = bound == &input_lower ? "Problem.input_lower" : "Problem.input_upper";
+    if (bound->size() == 0) continue;
+    if (bound->rows() != num_stages || bound->cols() != m) {
+      e << field << ": expected " << num_stages << " x " << m << " (stages 0..N-1 by inputs), got "
+        << Shape(*bound);
+      return e.str();
+    }
+    if (bound->hasNaN()) return std::string(field) + ": contains NaN";
+  }
+  if (input_lower.size() > 0 && input_upper.size() > 0) {
+    for (Eigen::Index k = 0; k < num_stages; ++k) {
+      for (Eigen::Index j = 0; j < m; ++j) {
+        if (input_lower(k, j) > input_upper(k, j)) {
+          e << "Problem.input_lower: at stage " << k << " input "
+            << inputs.names()[static_cast<std::size_t>(j)] << " the lower bound "
+            << input_lower(k, j) << " exceeds the upper bound " << input_upper(k, j);
+          return e.str();
+        }
+      }
+    }
+  }
   if (terminal_cost && terminal_cost_table.size() > 0) {
     return "Problem.terminal_cost: give either a function or a table, not both";
   }
   if (terminal_cost_table.size() > 0 && terminal_cost_table.size() != grid.num_nodes()) {
-    e << "Problem.terminal_cost_table: expected " << grid.num_nodes() << " values (one per node), got "
-      << terminal_cost_table.size();
+    e << "Problem.terminal_cost_table: expected " << grid.num_nodes()
+      << " values (one per node), got " << terminal_cost_table.size();
     return e.str();
   }
   if (final_lower.size() != 0 && final_lower.size() != n) {
@@ -130,7 +152,7 @@ Stage Problem::StageAt(int k) const {
   s.time = k * h;
   s.num_exogenous = num_exogenous();
   s.w = s.num_exogenous > 0 ? exogenous.data() + static_cast<Eigen::Index>(k) * exogenous.cols()
-                           : nullptr;
+                            : nullptr;
   return s;
 }
 
@@ -142,6 +164,15 @@ double Problem::LowerBound(int k, int i) const {
 double Problem::UpperBound(int k, int i) const {
   const double grid_hi = grid.axis(i).hi();
   return state_upper.size() > 0 ? std::min(grid_hi, state_upper(k, i)) : grid_hi;
+}
+
+bool Problem::InputAllowed(int k, const double* u) const {
+  const double tol = bound_tolerance;
+  for (int j = 0; j < inputs.dims(); ++j) {
+    if (input_lower.size() > 0 && !(u[j] >= input_lower(k, j) - tol)) return false;
+    if (input_upper.size() > 0 && !(u[j] <= input_upper(k, j) + tol)) return false;
+  }
+  return true;
 }
 
 double Problem::FinalLower(int i) const {

@@ -27,12 +27,14 @@ std::string FormatVector(std::span<const double> v) {
 StageEvaluator::StageEvaluator(const Problem& problem) : problem_(problem) {
   const int m = problem.inputs.dims();
   const int64_t nu = problem.inputs.num_combinations();
-  grid_inputs_.assign(static_cast<std::size_t>(m), std::vector<double>(static_cast<std::size_t>(nu)));
+  grid_inputs_.assign(static_cast<std::size_t>(m),
+                      std::vector<double>(static_cast<std::size_t>(nu)));
   std::vector<double> u(static_cast<std::size_t>(m));
   for (int64_t c = 0; c < nu; ++c) {
     problem.inputs.CombinationValues(c, u.data());
     for (int j = 0; j < m; ++j) {
-      grid_inputs_[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)] = u[static_cast<std::size_t>(j)];
+      grid_inputs_[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)] =
+          u[static_cast<std::size_t>(j)];
     }
   }
   for (auto& g : grid_inputs_) grid_input_ptrs_.push_back(g.data());
@@ -92,7 +94,8 @@ void StageEvaluator::Run(int k, std::span<const double> x, const InputSet& input
     u_ptrs_.push_back(u_[static_cast<std::size_t>(j)].data());
   }
   input_index_.resize(sz);
-  for (int64_t i = 0; i < size; ++i) input_index_[static_cast<std::size_t>(i)] = static_cast<int32_t>(i);
+  for (int64_t i = 0; i < size; ++i)
+    input_index_[static_cast<std::size_t>(i)] = static_cast<int32_t>(i);
 
   result_.size = size;
   result_.x_next.resize(static_cast<std::size_t>(n));
@@ -124,14 +127,23 @@ void StageEvaluator::Run(int k, std::span<const double> x, const InputSet& input
   model.Evaluate(stage, set);
   pairs_evaluated_ += size;
 
-  // The feasibility rules of the next stage: grid limits and per-stage bounds.
+  // The feasibility rules: the input bounds of the stage, and the grid limits and per-stage
+  // bounds of the next stage.
   const double tol = problem_.bound_tolerance;
+  const bool input_bounds = problem_.has_input_bounds();
+  u_point_.resize(static_cast<std::size_t>(m));
   for (int64_t p = 0; p < size; ++p) {
     auto& f = result_.feasible[static_cast<std::size_t>(p)];
     if (!std::isfinite(result_.cost[static_cast<std::size_t>(p)])) f = 0;
+    if (input_bounds && f) {
+      for (int j = 0; j < m; ++j)
+        u_point_[static_cast<std::size_t>(j)] = u_ptrs_[static_cast<std::size_t>(j)][p];
+      if (!problem_.InputAllowed(k, u_point_.data())) f = 0;
+    }
     for (int i = 0; i < n && f; ++i) {
       const double xi = result_.x_next[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
-      if (!(xi >= problem_.LowerBound(k + 1, i) - tol && xi <= problem_.UpperBound(k + 1, i) + tol)) {
+      if (!(xi >= problem_.LowerBound(k + 1, i) - tol &&
+            xi <= problem_.UpperBound(k + 1, i) + tol)) {
         f = 0;
       }
     }
@@ -176,8 +188,8 @@ SimulationResult Simulate(const Problem& problem, Controller& controller) {
     const bool decided = controller.Decide(stage, x, evaluator, u);
     std::ostringstream why;
     if (!decided) {
-      why << controller.name() << " found no feasible input at stage " << k << " (t = " << stage.time
-          << " s) from state " << FormatVector(x);
+      why << controller.name() << " found no feasible input at stage " << k
+          << " (t = " << stage.time << " s) from state " << FormatVector(x);
     } else {
       const StageEvaluation& e = evaluator.EvaluateOne(k, x, u);
       if (!e.feasible[0]) {
@@ -186,9 +198,11 @@ SimulationResult Simulate(const Problem& problem, Controller& controller) {
       } else {
         for (int j = 0; j < m; ++j) t.inputs(k, j) = u[static_cast<std::size_t>(j)];
         t.stage_cost(k) = e.cost[0];
-        for (int s = 0; s < num_signals; ++s) t.signals(k, s) = e.signals[static_cast<std::size_t>(s)][0];
+        for (int s = 0; s < num_signals; ++s)
+          t.signals(k, s) = e.signals[static_cast<std::size_t>(s)][0];
         total += e.cost[0];
-        for (int i = 0; i < n; ++i) x[static_cast<std::size_t>(i)] = e.x_next[static_cast<std::size_t>(i)][0];
+        for (int i = 0; i < n; ++i)
+          x[static_cast<std::size_t>(i)] = e.x_next[static_cast<std::size_t>(i)][0];
         for (int i = 0; i < n; ++i) t.states(k + 1, i) = x[static_cast<std::size_t>(i)];
         controller.Observe(stage, x);
       }

@@ -1,5 +1,3 @@
-#include "dpem/dp/solver.hpp"
-
 #include <omp.h>
 #include <unistd.h>
 
@@ -11,7 +9,9 @@
 #include "detail/backward.hpp"
 #include "detail/interpolator.hpp"
 #include "detail/line_stage.hpp"
+#include "detail/minimization_form.hpp"
 #include "detail/optimal_controllers.hpp"
+#include "dpem/dp/solver.hpp"
 
 namespace dpem::dp {
 
@@ -22,8 +22,8 @@ int ThreadCount(const Problem& problem, const Options& options) {
   int threads = options.num_threads > 0 ? options.num_threads : omp_get_max_threads();
   if (options.min_pairs_per_thread > 0) {
     const int64_t pairs = problem.grid.num_nodes() * problem.inputs.num_combinations();
-    threads = static_cast<int>(
-        std::clamp<int64_t>(pairs / options.min_pairs_per_thread, 1, threads));
+    threads =
+        static_cast<int>(std::clamp<int64_t>(pairs / options.min_pairs_per_thread, 1, threads));
   }
   return threads;
 }
@@ -58,7 +58,8 @@ std::string FeasibleSpan(const Problem& problem, const detail::BackwardResult& b
     return s.str();
   }
   const int n = problem.grid.dims();
-  std::vector<double> lo(static_cast<std::size_t>(n), INFINITY), hi(static_cast<std::size_t>(n), -INFINITY);
+  std::vector<double> lo(static_cast<std::size_t>(n), INFINITY),
+      hi(static_cast<std::size_t>(n), -INFINITY);
   std::vector<double> x(static_cast<std::size_t>(n));
   for (int64_t node = 0; node < problem.grid.num_nodes(); ++node) {
     const auto ns = static_cast<std::size_t>(node);
@@ -67,16 +68,40 @@ std::string FeasibleSpan(const Problem& problem, const detail::BackwardResult& b
     if (!feasible) continue;
     problem.grid.NodeValues(node, x.data());
     for (int i = 0; i < n; ++i) {
-      lo[static_cast<std::size_t>(i)] = std::min(lo[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(i)]);
-      hi[static_cast<std::size_t>(i)] = std::max(hi[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(i)]);
+      lo[static_cast<std::size_t>(i)] =
+          std::min(lo[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(i)]);
+      hi[static_cast<std::size_t>(i)] =
+          std::max(hi[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(i)]);
     }
   }
   std::ostringstream s;
   if (!(lo[0] <= hi[0])) return "none";
   for (int i = 0; i < n; ++i) {
-    s << (i ? ", " : "") << problem.grid.name(i) << " in [" << lo[static_cast<std::size_t>(i)] << ", "
-      << hi[static_cast<std::size_t>(i)] << "]";
+    s << (i ? ", " : "") << problem.grid.name(i) << " in [" << lo[static_cast<std::size_t>(i)]
+      << ", " << hi[static_cast<std::size_t>(i)] << "]";
   }
+  return s.str();
+}
+
+// Which state misses the final box and by how much (the largest violation beyond the bound
+// tolerance, in the state's own unit), for the message of kFinalConstraintViolated.
+std::string FinalBoxViolation(const Problem& problem, const Eigen::VectorXd& x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "the forward run ends outside the final box: ";
+  double worst = -1.0;
+  int worst_state = 0;
+  for (int i = 0; i < problem.grid.dims(); ++i) {
+    const double d = std::max(problem.FinalLower(i) - x(i), x(i) - problem.FinalUpper(i));
+    if (d > worst) {
+      worst = d;
+      worst_state = i;
+    }
+  }
+  const int i = worst_state;
+  s << problem.grid.name(i) << "_N = " << x(i) << " lies " << worst
+    << (x(i) < problem.FinalLower(i) ? " below " : " above ") << "[" << problem.FinalLower(i)
+    << ", " << problem.FinalUpper(i) << "] (bound tolerance " << problem.bound_tolerance << ")";
   return s.str();
 }
 
@@ -104,7 +129,8 @@ double InitialCostToGo(const Problem& problem, const Options& options,
 }  // namespace
 
 int64_t EstimateSolveBytes(const Problem& problem, const Options& options) {
-  const auto f = detail::EstimateFootprint(problem, options, ThreadCount(problem, options), StoresTables(options));
+  const auto f = detail::EstimateFootprint(problem, options, ThreadCount(problem, options),
+                                           StoresTables(options));
   return f.table_bytes + f.workspace_bytes;
 }
 
@@ -133,17 +159,20 @@ Solution Solve(const Problem& problem, const Options& options) {
     sol.message = "the tables and workspace need " + GiB(needed) + " (" +
                   std::to_string(problem.grid.num_nodes()) + " nodes x " +
                   std::to_string(problem.num_stages) + " stages" +
-                  (store ? ", cost-to-go stored for every stage" : "") + "), more than the limit of " +
-                  GiB(limit) + "; use coarser grids, fewer stages, or forward = interpolate-policy";
+                  (store ? ", cost-to-go stored for every stage" : "") +
+                  "), more than the limit of " + GiB(limit) +
+                  "; use coarser grids, fewer stages, or forward = interpolate-policy";
     return sol;
   }
 
-  // Backward sweep.
+  // Backward sweep, on the minimization form where the problem maximizes or bounds its inputs.
+  const std::shared_ptr<const Problem> minimized = detail::MinimizationForm(problem, options);
+  const Problem& solved = minimized ? *minimized : problem;
+  const double sign = options.maximize ? -1.0 : 1.0;
   const auto t0 = std::chrono::steady_clock::now();
-  detail::BackwardResult back =
-      options.implementation == Implementation::kSet
-          ? detail::BackwardSet(problem, options, threads, store)
-          : detail::BackwardScalar(problem, options, store);
+  detail::BackwardResult back = options.implementation == Implementation::kSet
+                                    ? detail::BackwardSet(solved, options, threads, store)
+                                    : detail::BackwardScalar(solved, options, store);
   const auto t1 = std::chrono::steady_clock::now();
   Statistics& st = sol.statistics;
   st.backward_seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -173,7 +202,7 @@ Solution Solve(const Problem& problem, const Options& options) {
   }
 
   const double infeasible = options.infeasible_cost;
-  sol.cost_to_go_initial = InitialCostToGo(problem, options, back, &sol.level_set_initial);
+  sol.cost_to_go_initial = InitialCostToGo(solved, options, back, &sol.level_set_initial);
   const bool level_set = options.boundary == Boundary::kLevelSet;
   // For the level set V_0(x0) > 0 is not yet a verdict: where the set from which the box can be
   // reached is thinner than a cell, interpolated V is positive even inside it, while the
@@ -191,6 +220,7 @@ Solution Solve(const Problem& problem, const Options& options) {
     return sol;
   }
 
+  if (sol.cost_to_go_initial < infeasible) sol.cost_to_go_initial *= sign;
   // Forward simulation from the continuous x0.
   std::unique_ptr<Controller> controller = MakeOptimalController(problem, sol);
   SimulationResult sim = Simulate(problem, *controller);
@@ -206,12 +236,12 @@ Solution Solve(const Problem& problem, const Options& options) {
   if (sim.status != Status::kOptimal) {
     sol.status = Status::kInfeasible;
     sol.infeasible_stage = sim.failed_stage;
-    sol.message = "the backward sweep found x0 feasible (J_0 = " +
-                  std::to_string(sol.cost_to_go_initial) + "), but the forward simulation failed: " +
-                  sim.message +
-                  (options.forward == ForwardMode::kReoptimize
-                       ? std::string("; a finer grid (or linear interpolation) helps")
-                       : std::string("; a finer grid or forward = reoptimize helps"));
+    sol.message =
+        "the backward sweep found x0 feasible (J_0 = " + std::to_string(sol.cost_to_go_initial) +
+        "), but the forward simulation failed: " + sim.message +
+        (options.forward == ForwardMode::kReoptimize
+             ? std::string("; a finer grid (or linear interpolation) helps")
+             : std::string("; a finer grid or forward = reoptimize helps"));
     return sol;
   }
   sol.cost = sim.cost;
@@ -231,6 +261,14 @@ Solution Solve(const Problem& problem, const Options& options) {
     sol.message = s.str();
     return sol;
   }
+  if (!sim.final_state_in_box) {
+    sol.status = Status::kFinalConstraintViolated;
+    sol.message = FinalBoxViolation(problem, sol.final_state) +
+                  (options.forward == ForwardMode::kReoptimize
+                       ? std::string("; a finer state grid, or finer inputs near the end, helps")
+                       : std::string("; forward = reoptimize (the default) or a finer grid helps"));
+    return sol;
+  }
   sol.status = Status::kOptimal;
   if (unresolved) {
     std::ostringstream s;
@@ -240,28 +278,30 @@ Solution Solve(const Problem& problem, const Options& options) {
       << " (the reachable set is thinner than a cell there), but the forward run reached the box";
     sol.message = s.str();
   } else {
-    sol.message = sim.final_state_in_box ? "optimal"
-                                         : "optimal on the grid; the final state lies outside the "
-                                           "final box (interpolation drift)";
+    sol.message = "optimal";
   }
   return sol;
 }
 
-std::unique_ptr<Controller> MakeOptimalController(const Problem& problem, const Solution& solution) {
-  if (!solution.policy) throw std::invalid_argument("MakeOptimalController: the solution has no policy");
-  if (solution.options.forward == ForwardMode::kReoptimize) {
+std::unique_ptr<Controller> MakeOptimalController(const Problem& problem,
+                                                  const Solution& solution) {
+  if (!solution.policy)
+    throw std::invalid_argument("MakeOptimalController: the solution has no policy");
+  const Options& options = solution.options;
+  std::shared_ptr<const Problem> minimized = detail::MinimizationForm(problem, options);
+  if (options.forward == ForwardMode::kReoptimize) {
     if (!solution.cost_to_go) {
       throw std::invalid_argument("MakeOptimalController: kReoptimize needs the stored cost-to-go");
     }
-    if (solution.options.boundary == Boundary::kLevelSet && !solution.level_set) {
+    if (options.boundary == Boundary::kLevelSet && !solution.level_set) {
       throw std::invalid_argument("MakeOptimalController: the level set needs its stored tables");
     }
-    return std::make_unique<detail::ReoptimizingController>(problem, solution.options,
+    return std::make_unique<detail::ReoptimizingController>(problem, std::move(minimized), options,
                                                             solution.cost_to_go, solution.level_set,
                                                             solution.boundary_lines);
   }
-  return std::make_unique<detail::PolicyController>(
-      problem, solution.policy, solution.options.interpolation, solution.boundary_lines);
+  return std::make_unique<detail::PolicyController>(problem, solution.policy, options,
+                                                    solution.boundary_lines);
 }
 
 }  // namespace dpem::dp

@@ -56,6 +56,7 @@ BackwardResult MakeResult(const Problem& problem, const Options& options, bool s
 
 StageTables::StageTables(const Problem& problem, const Options& options, bool store_tables)
     : problem_(problem),
+      options_(options),
       infeasible_(options.infeasible_cost),
       store_(store_tables),
       level_set_(options.boundary == Boundary::kLevelSet),
@@ -159,11 +160,16 @@ int StageTables::Commit(int k, int64_t point, const NodeResult& r) {
 void StageTables::FillTerminal(NodeMinimizer& minimizer) {
   const int n = problem_.num_stages;
   const int dims = problem_.grid.dims();
-  const Arrival& arrival = minimizer.arrival();
-  minimizer.SetStage(n, nullptr, nullptr, nullptr);
+  // J_N and V_N at points are always those of the continuous box: a node table of the final box
+  // (FinalConstraint::kNodes) is made of them, and the stored tables hold them.
+  Options continuous = options_;
+  continuous.final_constraint = FinalConstraint::kContinuous;
+  Arrival arrival(problem_, continuous, !level_set_);
+  arrival.SetStage(n, nullptr, nullptr);
   std::vector<double> x(static_cast<std::size_t>(dims));
   std::vector<const double*> ptrs(static_cast<std::size_t>(dims));
-  for (int i = 0; i < dims; ++i) ptrs[static_cast<std::size_t>(i)] = &x[static_cast<std::size_t>(i)];
+  for (int i = 0; i < dims; ++i)
+    ptrs[static_cast<std::size_t>(i)] = &x[static_cast<std::size_t>(i)];
   if (BoundaryLines* lines = result_.lines.get()) {
     const auto ns = static_cast<std::size_t>(n);
     if (lines->lower[ns] <= lines->upper[ns]) {
@@ -173,7 +179,8 @@ void StageTables::FillTerminal(NodeMinimizer& minimizer) {
       lines->upper_cost[ns] = arrival.At(ptrs.data(), 0);
     }
   }
-  if (!store_) return;
+  const bool node_final = options_.final_constraint == FinalConstraint::kNodes;
+  if (!store_ && !node_final) return;
   double* jn = table(n);
   double* vn = level(n);
   for (int64_t point = 0; point < nodes_; ++point) {

@@ -58,7 +58,8 @@ Summary Summarize(const PowertrainProblem& problem, const models::Cycle& cycle,
 
   const int n = trajectory.num_stages();
   for (std::size_t i = 0; i < trajectory.state_names.size(); ++i) {
-    s.final_state.emplace_back(trajectory.state_names[i], trajectory.states(n, static_cast<Eigen::Index>(i)));
+    s.final_state.emplace_back(trajectory.state_names[i],
+                               trajectory.states(n, static_cast<Eigen::Index>(i)));
   }
   s.soc_correction_efficiency = acc.soc_correction_efficiency;
   if (acc.soc_state >= 0) {
@@ -88,7 +89,7 @@ Summary SummarizeSolution(const PowertrainProblem& problem, const models::Cycle&
                           const dp::Problem& dp_problem, const dp::Solution& solution,
                           const GridSettings& grids) {
   Summary s;
-  if (solution.status == dp::Status::kOptimal) {
+  if (dp::HasTrajectory(solution.status)) {
     s = Summarize(problem, cycle, dp_problem, solution.trajectory);
   } else {
     s.problem = problem.name();
@@ -108,7 +109,8 @@ Summary SummarizeSolution(const PowertrainProblem& problem, const models::Cycle&
   s.peak_bytes = st.peak_bytes();
   const dp::Options& o = solution.options;
   nlohmann::json state_points = nlohmann::json::array();
-  for (int i = 0; i < dp_problem.grid.dims(); ++i) state_points.push_back(dp_problem.grid.axis(i).size());
+  for (int i = 0; i < dp_problem.grid.dims(); ++i)
+    state_points.push_back(dp_problem.grid.axis(i).size());
   nlohmann::json input_points = nlohmann::json::array();
   for (int j = 0; j < dp_problem.inputs.dims(); ++j) {
     input_points.push_back(dp_problem.inputs.input(j).values.size());

@@ -76,16 +76,19 @@ def solve(problem, cycle=None, config=None, state_points=None, input_points=None
     Solver options, for both kinds (None keeps the default):
       boundary       "none", "line" or "levelset"
       interpolation  "linear" or "nearest"
-      forward        "interpolate" or "reoptimize"
+      forward        "reoptimize" (the default) or "interpolate"
       threads        threads of the backward sweep; 0 all cores (built-in default); Python models
                      default to 1 (the model runs under the GIL; results are the same for any count)
       progress       a function progress(done, total) called after each stage
     and, by keyword: infeasible_cost, store_cost_to_go, block_pairs, implementation ("set" or
     "scalar"), line_tolerance, line_max_iterations, respace_between_lines, memory_limit_bytes,
-    min_pairs_per_thread, fast_paths.
+    min_pairs_per_thread, fast_paths, exact_final_stages (0 to 3, default 2: the last stages by
+    exact enumeration, so the run lands in the final box whenever some input sequence does),
+    final_constraint ("continuous", the default, or "nodes" as DPM), maximize (False).
 
     Bad input raises (ValueError, dpem.ConfigError, dpem.DataError); an infeasible problem is a
-    result with status "infeasible" and a message. An exception raised inside a Python model
+    result with status "infeasible" and a message, a run that ends outside the final box one with
+    status "final_constraint_violated" (never "optimal"). An exception raised inside a Python model
     stops the solve and propagates unchanged.
     """
     common = dict(boundary=boundary, interpolation=interpolation, forward=forward,

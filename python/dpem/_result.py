@@ -8,8 +8,11 @@ import numpy as np
 class Result:
     """The outcome of a solve.
 
-    status is "optimal", or "infeasible" with a message saying from which stage on no state
-    reaches the final box (an outcome, not an exception). The trajectory has N stages:
+    status is "optimal"; "infeasible" with a message saying from which stage on no state
+    reaches the final box; or "final_constraint_violated" when the run completed but its final
+    state lies outside the final box (the message gives the distance; the trajectory is whole, but
+    no optimum). Each is an outcome, not an exception; `ok` is true only for "optimal".
+    The trajectory has N stages:
       time        t_0 .. t_N (N+1 values)
       states      dict name -> x_0 .. x_N (N+1 values)
       inputs      dict name -> u_0 .. u_N-1 (N values)
@@ -133,7 +136,7 @@ class Result:
         return self._solved.trajectory_csv
 
     def save(self, folder):
-        """Writes summary.json (and trajectory.csv when optimal) into `folder`, as
+        """Writes summary.json (and trajectory.csv when the trajectory is whole) into `folder`, as
         `dpem solve --out FOLDER` does; returns the paths written."""
         text = self.summary_json()
         if text is None:

@@ -117,7 +117,7 @@ std::shared_ptr<SolveRecord> SolveModel(const ModelProblem& mp, const py::dict& 
   record->solution = SolveReleasingGil(*problem, options, progress);
   dp::Solution& s = record->solution;
   const auto& model = static_cast<const PythonModel&>(*problem->model);
-  if (s.status == dp::Status::kOptimal && s.trajectory.num_stages() > 0) {
+  if (dp::HasTrajectory(s.status) && s.trajectory.num_stages() > 0) {
     dp::Trajectory& t = s.trajectory;
     const int n = t.num_stages();
     if (model.has_terminal()) {

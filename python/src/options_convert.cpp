@@ -22,7 +22,10 @@ const std::vector<std::string>& Keys() {
                                                 "memory_limit_bytes",
                                                 "line_tolerance",
                                                 "line_max_iterations",
-                                                "respace_between_lines"};
+                                                "respace_between_lines",
+                                                "exact_final_stages",
+                                                "final_constraint",
+                                                "maximize"};
   return keys;
 }
 
@@ -109,6 +112,15 @@ void ApplyOptions(const py::dict& values, dp::Options& o) {
       o.line_max_iterations = Cast<int>(v, key);
     } else if (key == "respace_between_lines") {
       o.respace_between_lines = Cast<bool>(v, key);
+    } else if (key == "exact_final_stages") {
+      o.exact_final_stages = Cast<int>(v, key);
+    } else if (key == "final_constraint") {
+      o.final_constraint =
+          Choose<dp::FinalConstraint>(key, text(),
+                                      {{"continuous", dp::FinalConstraint::kContinuous},
+                                       {"nodes", dp::FinalConstraint::kNodes}});
+    } else if (key == "maximize") {
+      o.maximize = Cast<bool>(v, key);
     } else {
       throw py::value_error("unknown solver option '" + key + "'; known options: " + Join(Keys()));
     }
@@ -133,6 +145,9 @@ py::dict OptionsToDict(const dp::Options& o) {
   d["line_tolerance"] = o.line_tolerance;
   d["line_max_iterations"] = o.line_max_iterations;
   d["respace_between_lines"] = o.respace_between_lines;
+  d["exact_final_stages"] = o.exact_final_stages;
+  d["final_constraint"] = dp::ToString(o.final_constraint);
+  d["maximize"] = o.maximize;
   return d;
 }
 

@@ -204,7 +204,7 @@ void RegisterResults(py::module_& m) {
       .def_property_readonly(
           "trajectory_csv",
           [](const SolveRecord& r) -> py::object {
-            if (!r.cycle || r.solution.status != dp::Status::kOptimal) return py::none();
+            if (!r.cycle || !dp::HasTrajectory(r.solution.status)) return py::none();
             return py::str(problems::TrajectoryCsv(*r.cycle, r.solution.trajectory));
           })
       .def_property_readonly("problem_name",

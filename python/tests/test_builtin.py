@@ -65,16 +65,21 @@ def test_parallel_nedc_equals_command_line(cli, tmp_path):
 
 
 def test_options_and_config_equal_command_line(cli, tmp_path):
+    # Nearest neighbour on this coarse grid drifts below the raised SOC box: the command line
+    # exits 3 and Python returns the same status, never "optimal".
     toml = tmp_path / "heavy.toml"
     toml.write_text("[vehicle]\nmass = 1700.0\n[soc]\nfinal_min = 0.52\n")
     summary, csv = cli_solve(cli, tmp_path, "parallel", "--cycle", "ece15", "--config",
                              str(toml), "--state-points", "101", "--input-points", "21",
                              "--boundary", "levelset", "--interp", "nearest", "--forward",
-                             "reoptimize", "--threads", "1")
+                             "reoptimize", "--threads", "1", expect=3)
+    assert summary["status"] == "final_constraint_violated"
     for config in (str(toml), {"vehicle": {"mass": 1700.0}, "soc.final_min": 0.52}):
         r = dpem.solve("parallel", cycle="ece15", config=config, state_points=101,
                        input_points=21, boundary="levelset", interpolation="nearest",
                        forward="reoptimize", threads=1)
+        assert r.status == "final_constraint_violated" and not r.ok
+        assert "below [0.52, 0.6]" in r.message
         assert_same_summary(r.summary, summary)
         assert r.trajectory_csv() == csv
         assert r.summary["options"]["state_points"] == 101

@@ -119,6 +119,6 @@ def test_cost_to_go_tables():
     assert r.policy(0)["u"].shape == (101,)
     with pytest.raises(IndexError):
         r.cost_to_go(STAGES + 1)
-    plain = dpem.solve(lq_problem(101, 201))
+    plain = dpem.solve(lq_problem(101, 201), forward="interpolate")  # keeps only the policy
     with pytest.raises(ValueError, match="store_cost_to_go"):
         plain.cost_to_go(0)

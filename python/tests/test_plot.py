@@ -43,7 +43,8 @@ def test_cost_to_go_heat_map(results):
     ax = dpem.plot.cost_to_go(results[0])
     assert ax.collections
     ax = dpem.plot.cost_to_go(results[1], stage=range(0, 50))
-    plain = dpem.solve(parallel_hev.make_problem("ece15", 21, 11), boundary="line")
+    plain = dpem.solve(parallel_hev.make_problem("ece15", 21, 11), boundary="line",
+                       forward="interpolate")
     with pytest.raises(ValueError, match="store_cost_to_go"):
         dpem.plot.cost_to_go(plain)
     dpem.plot.signals(list(results), ["soc", "engine_torque"])

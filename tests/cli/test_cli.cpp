@@ -362,3 +362,32 @@ TEST_F(Cli, ThePlotScriptDrawsASmallComparison) {
   Write("summary.json", R"({"controllers": [{"name": "lost", "status": "infeasible"}]})");
   EXPECT_NE(std::system(command.c_str()), 0);
 }
+
+TEST_F(Cli, AFinalStateOutsideTheBoxIsNeverOptimalAndExitsWithThree) {
+  // The level set with an interpolated policy and no exact last stages drifts below the SOC box;
+  // the result is complete but breaks the final constraint.
+  const std::string drift = "--boundary levelset --forward interpolate --exact-final-stages 0 ";
+  CliRun r = Dpem("solve parallel --cycle ece15 --state-points 61 --input-points 21 " + drift +
+                  "--out " + dir_.string());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("final constraint violated"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("below [0.5, 0.6]"), std::string::npos) << r.out;
+  {
+    std::ifstream in(dir_ / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["status"], "final_constraint_violated");
+    EXPECT_LT(j["final_soc"].get<double>(), 0.5);
+    EXPECT_FALSE(j["final_state_in_box"].get<bool>());
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "trajectory.csv"));  // whole, for inspection
+  // The defaults (re-optimizing, the last two stages exact) meet the box on the same grid.
+  r = Dpem(
+      "solve parallel --cycle ece15 --state-points 61 --input-points 21 --boundary levelset "
+      "--out " +
+      dir_.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(dir_ / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "optimal");
+  EXPECT_GE(j["final_soc"].get<double>(), 0.5 - 1e-9);
+}

@@ -113,8 +113,10 @@ TEST(Consistency, SignalsAreRecorded) {
 TEST(Consistency, StoredTablesAgreeWithTheInitialCostToGo) {
   dp::Options o;
   o.store_cost_to_go = true;
+  o.forward = dp::ForwardMode::kInterpolatePolicy;  // the policy alone needs no stored tables
   const dp::Solution with = dp::Solve(TwoTanks(), o);
-  const dp::Solution without = dp::Solve(TwoTanks());
+  o.store_cost_to_go = false;
+  const dp::Solution without = dp::Solve(TwoTanks(), o);
   EXPECT_EQ(with.cost_to_go_initial, without.cost_to_go_initial);
   EXPECT_FALSE(without.cost_to_go);
   EXPECT_LT(without.statistics.table_bytes, with.statistics.table_bytes);

@@ -12,14 +12,13 @@ namespace {
 // x_k+1 = x + h u (a tank level), cost u^2 + w_k x; signals: the flow h u.
 dp::Problem Tank(double x0 = 0.5) {
   dp::Problem p;
-  p.model = dp::MakeModel(
-      1, 1,
-      [](const dp::Stage& s, dp::SetView& v) {
-        v.x_next(0) = v.x(0) + s.h * v.u(0);
-        v.cost() = v.u(0).square() + s.w[0] * v.x(0);
-        if (v.wants_signals()) v.signal(0) = s.h * v.u(0);
-      },
-      {"flow"});
+  p.model = dp::MakeModel(1, 1,
+                          [](const dp::Stage& s, dp::SetView& v) {
+                            v.x_next(0) = v.x(0) + s.h * v.u(0);
+                            v.cost() = v.u(0).square() + s.w[0] * v.x(0);
+                            if (v.wants_signals()) v.signal(0) = s.h * v.u(0);
+                          },
+                          {"flow"});
   p.grid = dp::StateGrid({dp::Axis::Uniform(0.0, 1.0, 101)}, {"level"});
   p.inputs = dp::InputGrid({dp::Input::Continuous("u", dp::Axis::Uniform(-0.2, 0.2, 41))});
   p.num_stages = 10;
@@ -104,11 +103,13 @@ TEST(Simulate, InterpolatedPolicyMixesTheInputsOfNeighbouringNodes) {
   p.inputs = dp::InputGrid({dp::Input::Continuous("u", dp::Axis::Uniform(0.0, 1.0, 101))});
   p.num_stages = 1;
   p.initial_state = Eigen::VectorXd::Constant(1, 0.234);
-  const dp::Solution s = dp::Solve(p);
+  dp::Options policy;
+  policy.forward = dp::ForwardMode::kInterpolatePolicy;
+  const dp::Solution s = dp::Solve(p, policy);
   ASSERT_TRUE(s.ok());
   EXPECT_NEAR(s.trajectory.inputs(0, 0), 0.234, 1e-12);  // 0.66 * 0.2 + 0.34 * 0.3
 
-  dp::Options nearest;
+  dp::Options nearest = policy;
   nearest.interpolation = dp::Interpolation::kNearest;
   const dp::Solution n = dp::Solve(p, nearest);
   EXPECT_NEAR(n.trajectory.inputs(0, 0), 0.2, 1e-12);
@@ -127,7 +128,9 @@ TEST(Simulate, TerminalCostTableIsInterpolated) {
   p.terminal_cost_table = Eigen::VectorXd(5);
   p.terminal_cost_table << 4.0, 3.0, 1.0, 2.0, 5.0;
   p.initial_state = Eigen::VectorXd::Constant(1, 0.375);  // between nodes 0.25 and 0.5
-  const dp::Solution s = dp::Solve(p);
+  dp::Options policy;
+  policy.forward = dp::ForwardMode::kInterpolatePolicy;
+  const dp::Solution s = dp::Solve(p, policy);
   ASSERT_TRUE(s.ok()) << s.message;
   // The nodes 0.25 and 0.5 both reach the table's minimum at 0.5 (u = +0.25 and u = 0), so
   // J_0(0.375) = 1. The forward run interpolates their inputs to u = 0.125 and lands on 0.5 too,

@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
   const dp::Problem problem = lq.Make(std::atoi(argv[1]), std::atoi(argv[2]));
   dp::Options options;
   options.num_threads = 1;
-  if (argc > 3 && std::string(argv[3]) == "reoptimize")
-    options.forward = dp::ForwardMode::kReoptimize;
+  options.forward = argc > 3 && std::string(argv[3]) == "interpolate"
+                        ? dp::ForwardMode::kInterpolatePolicy
+                        : dp::ForwardMode::kReoptimize;
   if (argc > 4) {
     const std::string b = argv[4];
     options.boundary = b == "line"       ? dp::Boundary::kLine

@@ -27,6 +27,7 @@ class Arrival {
   Arrival(const Problem& problem, const Options& options, bool hard_bounds = true)
       : problem_(&problem),
         hard_bounds_(hard_bounds),
+        node_final_(options.final_constraint == FinalConstraint::kNodes && hard_bounds),
         mode_(options.interpolation),
         infeasible_(options.infeasible_cost),
         interpolator_(problem.grid, options.interpolation, options.infeasible_cost),
@@ -36,11 +37,12 @@ class Arrival {
         point_(static_cast<std::size_t>(dims_)) {}
 
   // Prepares for next states at stage k_next (1..N). `table` is J_k_next; ignored at k_next == N,
-  // where the terminal cost applies. `line`, for the boundary lines of k_next < N, replaces the
-  // grid interpolation (it must outlive the stage).
+  // where the terminal cost applies, unless the final box is checked on the nodes
+  // (FinalConstraint::kNodes): then J_N is a node table like any other. `line`, for the boundary
+  // lines of k_next < N, replaces the grid interpolation (it must outlive the stage).
   void SetStage(int k_next, const double* table, const LineStage* line = nullptr) {
     const int n = problem_->num_stages;
-    terminal_ = k_next == n;
+    terminal_ = k_next == n && !node_final_;
     line_ = terminal_ ? nullptr : line;
     table_ = table;
     const double tol = problem_->bound_tolerance;
@@ -72,7 +74,8 @@ class Arrival {
     if (!hard_bounds_) return ProjectedAt(x, p);
     for (int i = 0; i < dims_; ++i) {
       const double xi = x[i][p];
-      if (!(xi >= lower_[static_cast<std::size_t>(i)] && xi <= upper_[static_cast<std::size_t>(i)])) {
+      if (!(xi >= lower_[static_cast<std::size_t>(i)] &&
+            xi <= upper_[static_cast<std::size_t>(i)])) {
         return infeasible_;
       }
     }
@@ -116,6 +119,7 @@ class Arrival {
 
   const Problem* problem_;
   bool hard_bounds_;
+  bool node_final_;  // J_N is the node table of the final box (FinalConstraint::kNodes)
   Interpolation mode_;
   double infeasible_;
   Interpolator interpolator_;

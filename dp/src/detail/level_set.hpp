@@ -22,6 +22,7 @@ class LevelArrival {
   LevelArrival(const Problem& problem, const Options& options)
       : problem_(&problem),
         dims_(problem.grid.dims()),
+        exact_final_(options.final_constraint == FinalConstraint::kContinuous),
         interpolator_(problem.grid, options.interpolation, kInf),
         scale_(static_cast<std::size_t>(dims_)),
         point_(static_cast<std::size_t>(dims_)) {
@@ -56,10 +57,11 @@ class LevelArrival {
   }
 
   // Prepares for next states at stage k_next; `table` is V_k_next (ignored at N, where the
-  // distance to the box is exact at the continuous state).
+  // distance to the box is exact at the continuous state, unless the box is checked on the nodes:
+  // FinalConstraint::kNodes interpolates V_N from its node table like any other).
   void SetStage(int k_next, const double* table) {
     k_next_ = k_next;
-    terminal_ = k_next == problem_->num_stages;
+    terminal_ = k_next == problem_->num_stages && exact_final_;
     interpolator_.set_table(table);
   }
 
@@ -85,6 +87,7 @@ class LevelArrival {
  private:
   const Problem* problem_;
   int dims_;
+  bool exact_final_;
   Interpolator interpolator_;
   int k_next_ = 0;
   bool terminal_ = false;

@@ -52,6 +52,7 @@ class StageTables {
   bool NodeAllowed(int k, const double* x) const;
 
   const Problem& problem_;
+  Options options_;
   double infeasible_;
   bool store_;
   bool level_set_;

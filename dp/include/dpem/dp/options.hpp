@@ -15,10 +15,13 @@ enum class Interpolation {
 
 enum class ForwardMode {
   // Interpolate the stored optimal input at the continuous state (continuous inputs
-  // multilinearly, discrete ones from the nearest node). Needs only the policy tables.
+  // multilinearly, discrete ones from the nearest node). Needs only the policy tables, but the
+  // interpolated inputs drift: near an active final box the run often ends just outside it.
   kInterpolatePolicy,
-  // Re-optimize each stage against the stored cost-to-go at the continuous state. Stores the
-  // cost-to-go of every stage (memory: stages x nodes x 8 bytes).
+  // Re-optimize each stage against the stored cost-to-go at the continuous state, and choose the
+  // last stages' inputs by exact enumeration (see Options::exact_final_stages), so that the run
+  // lands inside the final box whenever some input sequence from the grid does. Stores the
+  // cost-to-go of every stage (memory: stages x nodes x 8 bytes). The default.
   kReoptimize,
 };
 
@@ -42,9 +45,23 @@ enum class Boundary {
   kLevelSet,
 };
 
+// Where the final box is checked at the last stage.
+enum class FinalConstraint {
+  // On the continuous next state: a next state inside the box (within the bound tolerance) is
+  // feasible, one outside is not, wherever the grid nodes lie. The level set's V_N is the exact
+  // distance at the continuous state.
+  kContinuous,
+  // On the grid nodes, as ETH's DPM does: J_N is a table over the nodes (the terminal cost inside
+  // the box, infeasible_cost outside), interpolated like every cost-to-go, and the level set's V_N
+  // is the distance at the nodes, interpolated. With a finite infeasible_cost (DPM's MyInf) the
+  // penalty mixes into next states between an inside and an outside node, as in DPM. Coarser than
+  // kContinuous (the box edge is resolved to a cell); for reproducing DPM's numbers.
+  kNodes,
+};
+
 struct Options {
   Interpolation interpolation = Interpolation::kLinear;
-  ForwardMode forward = ForwardMode::kInterpolatePolicy;
+  ForwardMode forward = ForwardMode::kReoptimize;
   Implementation implementation = Implementation::kSet;
 
   // Cost of an infeasible point: +inf (the default; interpolation never mixes it into a finite
@@ -97,6 +114,25 @@ struct Options {
   // grid with the lines as two extra nodes.
   bool respace_between_lines = false;
 
+  // Where the final box is checked at the last stage (see FinalConstraint). kNodes works with
+  // boundary none and the level set; the boundary line refuses it.
+  FinalConstraint final_constraint = FinalConstraint::kContinuous;
+
+  // Maximize J instead of minimizing it (a harvest, a profit): the model's stage costs and the
+  // terminal cost are rewards. Internally the solver minimizes -J, so the stored cost-to-go and
+  // level-set tables of a maximizing solve hold -J_k; Solution::cost and cost_to_go_initial are
+  // given as rewards. An infeasible point is still infeasible (not a reward of -inf).
+  bool maximize = false;
+
+  // Forward run, where a final box is given: the inputs of the last this many stages are chosen by
+  // enumerating every sequence of grid inputs over them, with the final box checked exactly on the
+  // continuous final state, instead of by the policy or the interpolated cost-to-go (whose
+  // interpolated distance to the box can say "reachable" where no input is). The sequence of least
+  // cost that lands in the box wins (ties to the lowest indices); where none lands, the one that
+  // ends closest to the box. It costs nu + nu^2 + ... + nu^L pairs per stage; L is lowered until
+  // that is at most 2e7. 0 switches it off; at most 3.
+  int exact_final_stages = 2;
+
   // Describes the first bad field by name, or returns "" when all are valid.
   std::string Validate() const;
 };
@@ -104,6 +140,7 @@ struct Options {
 const char* ToString(Interpolation v);
 const char* ToString(ForwardMode v);
 const char* ToString(Implementation v);
-const char* ToString(Boundary v);  // none, line, levelset
+const char* ToString(Boundary v);         // none, line, levelset
+const char* ToString(FinalConstraint v);  // continuous, nodes
 
 }  // namespace dpem::dp

@@ -39,6 +39,13 @@ struct Problem {
   Eigen::MatrixXd state_lower;
   Eigen::MatrixXd state_upper;
 
+  // Optional per-stage input bounds U_k: num_stages x inputs matrices, row k for stage k (-inf or
+  // +inf where an input is unbounded). Empty means the input grid. An input combination outside
+  // the bounds of its stage is infeasible there, in the backward sweep and in every forward run
+  // (every controller is held to them), within bound_tolerance.
+  Eigen::MatrixXd input_lower;
+  Eigen::MatrixXd input_upper;
+
   // Terminal cost G_N: a function of the final state, or a table with one value per grid node
   // (interpolated like the cost-to-go). Neither set means G_N = 0.
   std::function<double(std::span<const double> x)> terminal_cost;
@@ -66,6 +73,9 @@ struct Problem {
   double UpperBound(int k, int i) const;
   double FinalLower(int i) const;
   double FinalUpper(int i) const;
+  bool has_input_bounds() const { return input_lower.size() > 0 || input_upper.size() > 0; }
+  // Whether input vector u (inputs.dims() values) keeps the input bounds of stage k.
+  bool InputAllowed(int k, const double* u) const;
 };
 
 }  // namespace dpem::dp

@@ -16,7 +16,8 @@
 namespace dpem::dp {
 
 // The model evaluated at one continuous state over a set of inputs, after the feasibility rules:
-// the model's own mask, non-finite outputs, and the grid limits and bounds of the next stage.
+// the model's own mask, non-finite outputs, the input bounds of the stage, and the grid limits and
+// bounds of the next stage.
 struct StageEvaluation {
   int64_t size = 0;
   std::vector<std::vector<double>> x_next;   // [state][input]
@@ -51,6 +52,7 @@ class StageEvaluator {
   std::vector<std::vector<double>> x_;  // [state][candidate]: x repeated
   std::vector<std::vector<double>> u_;  // [input][candidate]
   std::vector<int32_t> input_index_;
+  std::vector<double> u_point_;  // one candidate's inputs, for the input bounds
   std::vector<const double*> x_ptrs_, u_ptrs_, one_ptrs_;
   std::vector<double*> x_next_ptrs_, signal_ptrs_;
   StageEvaluation result_;
