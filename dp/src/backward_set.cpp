@@ -22,7 +22,7 @@ namespace {
 
 // One thread's buffers for a block of at most `capacity` pairs.
 struct Workspace {
-  Workspace(const Problem& problem, const Options& options, int64_t capacity)
+  Workspace(const Problem& problem, const Options& options, int64_t states, int64_t capacity)
       : minimizer(problem, options) {
     const int n = problem.grid.dims();
     const auto cap = static_cast<std::size_t>(capacity);
@@ -35,18 +35,32 @@ struct Workspace {
       x_ptrs.push_back(x[static_cast<std::size_t>(i)].data());
       x_next_ptrs.push_back(x_next[static_cast<std::size_t>(i)].data());
     }
+    const int num_prepared = problem.model->num_node_values();
+    if (num_prepared > 0) {
+      block_states.assign(static_cast<std::size_t>(n),
+                          std::vector<double>(static_cast<std::size_t>(states)));
+      for (auto& v : block_states) block_state_ptrs.push_back(v.data());
+      prepared.resize(static_cast<std::size_t>(num_prepared * states));
+    }
   }
 
-  static int64_t Bytes(int dims, int64_t capacity) {
-    return capacity * (static_cast<int64_t>(2 * dims + 1) * 8 + 1);
+  static int64_t Bytes(const Problem& problem, int64_t states, int64_t capacity) {
+    const int dims = problem.grid.dims();
+    const int num_prepared = problem.model->num_node_values();
+    return capacity * (static_cast<int64_t>(2 * dims + 1) * 8 + 1) +
+           (num_prepared > 0 ? states * (dims + num_prepared) * 8 : 0);
   }
 
   std::vector<std::vector<double>> x, x_next;
   std::vector<double> cost;
   std::vector<uint8_t> feasible;
-  std::vector<double> node_values;
+  std::vector<double> node_values;  // one point's state
   std::vector<const double*> x_ptrs;
   std::vector<double*> x_next_ptrs;
+  // Model::PrepareNodes: the block's states once each, and what the model computed for them.
+  std::vector<std::vector<double>> block_states;
+  std::vector<const double*> block_state_ptrs;
+  std::vector<double> prepared;
   NodeMinimizer minimizer;
 };
 
@@ -74,7 +88,7 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
   f.table_bytes = PolicyTable::BytesFor(problem.num_stages, nodes, nu) +
                   table_sets * (tables * nodes * 8 + nodes * 8);  // J_0 (V_0) kept
   if (options.boundary == Boundary::kLine) f.table_bytes += (problem.num_stages + 1) * 6 * 8;
-  f.workspace_bytes = threads * Workspace::Bytes(problem.grid.dims(), capacity) +
+  f.workspace_bytes = threads * Workspace::Bytes(problem, f.states_per_block, capacity) +
                       InputTable::Bytes(problem, capacity) +
                       (options.boundary == Boundary::kLine ? LineSearch::Bytes(problem) : 0) +
                       (problem.grid.dims() == 1 && options.fast_paths ? nu * 17 : 0);  // shifts
@@ -96,7 +110,8 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
   InputTable inputs(problem, capacity);
   std::vector<Workspace> workspaces;
   workspaces.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) workspaces.emplace_back(problem, options, capacity);
+  for (int t = 0; t < threads; ++t)
+    workspaces.emplace_back(problem, options, states_per_block, capacity);
   tables.FillTerminal(workspaces[0].minimizer);
   BoundaryLines* lines = tables.lines();
   // The lines' own buffers (one state over all inputs), only for the boundary line.
@@ -177,6 +192,18 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
         }
         std::fill_n(ws.feasible.data(), size, uint8_t{1});
         PairSet set = inputs.Pairs(size, count);
+        if (!ws.prepared.empty()) {
+          for (int i = 0; i < dims; ++i) {
+            for (int64_t s = 0; s < count; ++s) {
+              ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] =
+                  ws.x[static_cast<std::size_t>(i)][static_cast<std::size_t>(s * nu)];
+            }
+          }
+          model.PrepareNodes(stage, StateSet{count, ws.block_state_ptrs.data()},
+                             ws.prepared.data());
+          set.node_values = ws.prepared.data();
+          set.node_values_stride = count;
+        }
         set.x = ws.x_ptrs.data();
         set.x_next = ws.x_next_ptrs.data();
         set.cost = ws.cost.data();

@@ -22,12 +22,14 @@ PointEvaluator::PointEvaluator(const Problem& problem, const InputTable& inputs,
     x_next_ptrs_.push_back(x_next_[i].data());
   }
   pair_x_next_ptrs_.resize(dims);
+  prepared_.resize(static_cast<std::size_t>(problem.model->num_node_values()));
   u_ptrs_.resize(static_cast<std::size_t>(problem.inputs.dims()));
 }
 
 int64_t PointEvaluator::Bytes(const Problem& problem) {
   const int64_t nu = problem.inputs.num_combinations();
-  return nu * (static_cast<int64_t>(2 * problem.grid.dims() + 1) * 8 + 1);
+  return nu * (static_cast<int64_t>(2 * problem.grid.dims() + 1) * 8 + 1) +
+         problem.model->num_node_values() * 8;
 }
 
 void PointEvaluator::Evaluate(const Stage& stage, const double* x) {
@@ -38,8 +40,13 @@ void PointEvaluator::Evaluate(const Stage& stage, const double* x) {
   for (int i = 0; i < dims_; ++i) {
     std::fill(x_[static_cast<std::size_t>(i)].begin(), x_[static_cast<std::size_t>(i)].end(), x[i]);
   }
+  // The state-only part once for the point, as the set implementation does it once per state.
+  if (!prepared_.empty()) model.PrepareNodes(stage, StateSet{1, x_ptrs_.data()}, prepared_.data());
+  const double* prepared = prepared_.empty() ? nullptr : prepared_.data();
   if (!scalar_) {
     PairSet set = inputs_.Pairs(nu_, 1);
+    set.node_values = prepared;
+    set.node_values_stride = 1;
     set.x = x_ptrs_.data();
     set.x_next = x_next_ptrs_.data();
     set.cost = cost_.data();
@@ -58,6 +65,8 @@ void PointEvaluator::Evaluate(const Stage& stage, const double* x) {
   pair.input_index = &index_;
   pair.stage_values = inputs_.stage_values();
   pair.stage_values_stride = nu_;
+  pair.node_values = prepared;
+  pair.node_values_stride = 1;
   pair.x_next = pair_x_next_ptrs_.data();
   for (int64_t c = 0; c < nu_; ++c) {
     for (std::size_t j = 0; j < u_ptrs_.size(); ++j) u_ptrs_[j] = combinations.u[j] + c;

@@ -91,6 +91,11 @@ void StageEvaluator::Run(int k, std::span<const double> x, const InputSet& input
     u_[static_cast<std::size_t>(j)].assign(inputs.u[j], inputs.u[j] + size);
     u_ptrs_.push_back(u_[static_cast<std::size_t>(j)].data());
   }
+  const int num_node_values = size > 0 ? model.num_node_values() : 0;
+  if (num_node_values > 0) {
+    node_values_.resize(static_cast<std::size_t>(num_node_values));
+    model.PrepareNodes(stage, StateSet{1, x_ptrs_.data()}, node_values_.data());
+  }
   input_index_.resize(sz);
   for (int64_t i = 0; i < size; ++i) input_index_[static_cast<std::size_t>(i)] = static_cast<int32_t>(i);
 
@@ -117,6 +122,8 @@ void StageEvaluator::Run(int k, std::span<const double> x, const InputSet& input
   set.input_index = input_index_.data();
   set.stage_values = stage_values_.data();
   set.stage_values_stride = size;
+  set.node_values = num_node_values > 0 ? node_values_.data() : nullptr;
+  set.node_values_stride = 1;
   set.x_next = x_next_ptrs_.data();
   set.cost = result_.cost.data();
   set.feasible = result_.feasible.data();

@@ -1,6 +1,7 @@
 // The set and scalar implementations, and 1 and 2 threads, give identical results.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "dpem/dp.hpp"
@@ -36,6 +37,83 @@ class TwoTankModel final : public dp::Model {
     }
   }
 };
+
+// TwoTankModel with its state-only part, the outflow 0.3 sqrt(x0), in Model::PrepareNodes when
+// `hook` is set (the same expression, read back per group): results must be bitwise those of the
+// per-pair model.
+class NodeTankModel final : public dp::Model {
+ public:
+  explicit NodeTankModel(bool hook) : hook_(hook) {}
+  int num_states() const override { return 2; }
+  int num_inputs() const override { return 2; }
+  std::vector<std::string> signal_names() const override { return inner_.signal_names(); }
+  int num_stage_values() const override { return 1; }
+  void PrepareStage(const dp::Stage& s, const dp::InputSet& in, double* values) const override {
+    inner_.PrepareStage(s, in, values);
+  }
+  int num_node_values() const override { return hook_ ? 1 : 0; }
+  void PrepareNodes(const dp::Stage&, const dp::StateSet& states,
+                    double* node_values) const override {
+    prepared_states += states.size;
+    for (int64_t s = 0; s < states.size; ++s) node_values[s] = Outflow(states.x[0][s]);
+  }
+  void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
+    for (int64_t i = 0; i < p.size; ++i) {
+      const double flow = p.stage_value(0, i);
+      const double x0 = p.x[0][i], x1 = p.x[1][i];
+      const double out = hook_ ? p.node_value(0, i / p.num_set_inputs) : Outflow(x0);
+      p.x_next[0][i] = x0 + s.h * (flow - out);
+      p.x_next[1][i] = x1 + s.h * (out - 0.2 * p.u[1][i]);
+      p.cost[i] =
+          std::round(4.0 * (p.u[0][i] + 0.5 * p.u[1][i] * p.u[1][i] + (x1 - 0.5) * (x1 - 0.5))) /
+          4.0;
+      if (p.u[0][i] > 0.8 && x0 > 0.8) p.feasible[i] = 0;
+      if (p.signals) p.signals[0][i] = flow;
+    }
+  }
+  mutable std::atomic<int64_t> prepared_states{0};  // by PrepareNodes, from any thread
+
+ private:
+  static double Outflow(double x0) { return 0.3 * std::sqrt(std::max(x0, 0.0)); }
+  bool hook_;
+  TwoTankModel inner_;
+};
+
+// A state of charge whose discharge depends on the SOC (an efficiency (1 + (x - 0.5)^2), say):
+// x_k+1 = x_k - h (d_k - u_k) e(x_k) / Q, cost u^2, on a uniform axis so that the one-state fast
+// path applies; e(x) in Model::PrepareNodes when `hook` is set.
+class NodeSocModel final : public dp::Model {
+ public:
+  explicit NodeSocModel(bool hook) : hook_(hook) {}
+  int num_states() const override { return 1; }
+  int num_inputs() const override { return 1; }
+  int num_node_values() const override { return hook_ ? 1 : 0; }
+  void PrepareNodes(const dp::Stage&, const dp::StateSet& states,
+                    double* node_values) const override {
+    prepared_states += states.size;
+    for (int64_t s = 0; s < states.size; ++s) node_values[s] = Factor(states.x[0][s]);
+  }
+  void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
+    for (int64_t i = 0; i < p.size; ++i) {
+      const double e = hook_ ? p.node_value(0, i / p.num_set_inputs) : Factor(p.x[0][i]);
+      p.x_next[0][i] = p.x[0][i] - s.h * (s.w[0] - p.u[0][i]) * e;
+      p.cost[i] = p.u[0][i] * p.u[0][i];
+    }
+  }
+  mutable std::atomic<int64_t> prepared_states{0};
+
+ private:
+  static double Factor(double x) { return (1.0 + (x - 0.5) * (x - 0.5)) / 20.0; }
+  bool hook_;
+};
+
+dp::Problem NodeSoc(bool hook) {
+  dp::testing::SocProblem soc;
+  soc.box_width = 0.05;
+  dp::Problem p = soc.Make(41);
+  p.model = std::make_shared<NodeSocModel>(hook);
+  return p;
+}
 
 dp::Problem TwoTanks() {
   dp::Problem p;
@@ -172,4 +250,70 @@ TEST(Consistency, AShiftModelIsNotEvaluatedWhereItOffersItsIncrements) {
   const int64_t per_stage = 41 * soc.input_points;
   const int64_t offered = (soc.stages - 1) - (soc.stages - 1 + 2) / 3;  // k = 0..N-2, k % 3 != 0
   EXPECT_EQ(all - some, offered * per_stage);
+}
+
+TEST(Consistency, NodeValuesGiveTheResultsOfPerPairWorkBitwise) {
+  // The state-only part once per stage and state (Model::PrepareNodes) against the same
+  // expression per pair: every implementation, thread count, block size and boundary method.
+  auto two_tanks = [](bool hook) {
+    dp::Problem p = TwoTanks();
+    p.model = std::make_shared<NodeTankModel>(hook);
+    return p;
+  };
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    for (auto implementation : {dp::Implementation::kSet, dp::Implementation::kScalar}) {
+      for (int threads : {1, 2}) {
+        for (int64_t block : {1, 33, 8192}) {
+          dp::Options o;
+          o.store_cost_to_go = true;
+          o.boundary = boundary;
+          o.implementation = implementation;
+          o.num_threads = threads;
+          o.min_pairs_per_thread = 0;
+          o.block_pairs = block;
+          o.forward = dp::ForwardMode::kReoptimize;
+          SCOPED_TRACE(std::string(dp::ToString(boundary)) + " threads " + std::to_string(threads) +
+                       " block " + std::to_string(block));
+          ExpectIdentical(dp::Solve(two_tanks(false), o), dp::Solve(two_tanks(true), o));
+        }
+      }
+    }
+  }
+  // One state on a uniform axis (the fast path), with and without it, and the boundary line.
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLine, dp::Boundary::kLevelSet}) {
+    for (bool fast : {true, false}) {
+      for (int threads : {1, 2}) {
+        dp::Options o;
+        o.store_cost_to_go = true;
+        o.boundary = boundary;
+        o.fast_paths = fast;
+        o.num_threads = threads;
+        o.min_pairs_per_thread = 0;
+        o.block_pairs = 500;
+        o.forward = dp::ForwardMode::kReoptimize;
+        SCOPED_TRACE(std::string(dp::ToString(boundary)) + (fast ? " fast" : " general") +
+                     " threads " + std::to_string(threads));
+        const dp::Solution without = dp::Solve(NodeSoc(false), o);
+        ExpectIdentical(without, dp::Solve(NodeSoc(true), o));
+        dp::Options scalar = o;
+        scalar.implementation = dp::Implementation::kScalar;
+        ExpectIdentical(without, dp::Solve(NodeSoc(true), scalar));
+      }
+    }
+  }
+}
+
+TEST(Consistency, NodeValuesArePreparedOncePerStageAndState) {
+  // The backward sweep prepares every node of every stage once, in blocks; the forward run
+  // (interpolating the policy) twice per stage at the state it reaches: the policy's check of its
+  // input, and the step.
+  const dp::Problem p = NodeSoc(true);
+  dp::Options o;
+  o.num_threads = 2;
+  o.min_pairs_per_thread = 0;
+  o.block_pairs = 7 * p.inputs.num_combinations();  // blocks of 7 states: 41 = 5 x 7 + 6
+  const dp::Solution s = dp::Solve(p, o);
+  ASSERT_TRUE(s.ok()) << s.message;
+  const auto& model = static_cast<const NodeSocModel&>(*p.model);
+  EXPECT_EQ(model.prepared_states.load(), p.num_stages * 41 + 2 * p.num_stages);
 }

@@ -39,6 +39,7 @@ class PointEvaluator {
   std::vector<std::vector<double>> x_, x_next_;  // [state][pair]
   std::vector<double> cost_;
   std::vector<uint8_t> feasible_;
+  std::vector<double> prepared_;  // Model::PrepareNodes at the point
   std::vector<const double*> x_ptrs_, u_ptrs_;
   std::vector<double*> x_next_ptrs_, pair_x_next_ptrs_;
   int32_t index_ = 0;

@@ -23,6 +23,12 @@ struct InputSet {
   const double* const* u = nullptr;
 };
 
+// A set of states, one array per state: x[i][s] is state i of state s.
+struct StateSet {
+  int64_t size = 0;
+  const double* const* x = nullptr;
+};
+
 // A set of (x, u) pairs in structure-of-arrays form, and where the model writes its answers.
 // Every array holds `size` entries; x[i] and x_next[i] are state i, u[j] is input j.
 //
@@ -46,6 +52,13 @@ struct PairSet {
   const int32_t* input_index = nullptr;
   const double* stage_values = nullptr;
   int64_t stage_values_stride = 0;
+  // The values Model::PrepareNodes computed for the groups' states: value v of group g is
+  // node_values[v * node_values_stride + g], so that a model reads them without per-pair work.
+  // The solver and the simulator always give them when the model's num_node_values() > 0; a
+  // PairSet built by hand may leave them null, and a model that wants to serve such callers
+  // computes its node values itself then.
+  const double* node_values = nullptr;
+  int64_t node_values_stride = 0;
 
   double* const* x_next = nullptr;
   double* cost = nullptr;
@@ -59,10 +72,14 @@ struct PairSet {
   double stage_value(int v, int64_t p) const {
     return stage_values[v * stage_values_stride + input_index[p]];
   }
+  double node_value(int v, int64_t group) const {
+    return node_values[v * node_values_stride + group];
+  }
 };
 
-// A discrete-time model. Evaluate is called concurrently from several threads and must not
-// modify shared state; PrepareStage is called once per stage and input set, from one thread.
+// A discrete-time model. Evaluate and PrepareNodes are called concurrently from several threads
+// and must not modify shared state; PrepareStage is called once per stage and input set, from one
+// thread.
 class Model {
  public:
   virtual ~Model() = default;
@@ -80,6 +97,17 @@ class Model {
   // Writes value v of combination i to stage_values[v * inputs.size + i].
   virtual void PrepareStage(const Stage& /*stage*/, const InputSet& /*inputs*/,
                             double* /*stage_values*/) const {}
+
+  // The same split on the state side: how many values per state PrepareNodes computes.
+  // Whatever depends only on (k, x, w) (a battery's open-circuit voltage and resistances at the
+  // SOC, a temperature's parameters) is then computed once per stage and state (the backward
+  // sweep calls it once per block of states) instead of once per pair, and Evaluate reads it
+  // through PairSet::node_value. The results must not depend on how the states are blocked: a
+  // state's values are a function of that state alone.
+  virtual int num_node_values() const { return 0; }
+  // Writes value v of state s to node_values[v * states.size + s].
+  virtual void PrepareNodes(const Stage& /*stage*/, const StateSet& /*states*/,
+                            double* /*node_values*/) const {}
 
   virtual void Evaluate(const Stage& stage, const PairSet& pairs) const = 0;
 

@@ -47,6 +47,7 @@ class StageEvaluator {
   std::vector<std::vector<double>> grid_inputs_;  // [input][combination]
   std::vector<const double*> grid_input_ptrs_;
   std::vector<double> stage_values_;
+  std::vector<double> node_values_;  // Model::PrepareNodes at the state evaluated
   int prepared_grid_stage_ = -1;
   std::vector<std::vector<double>> x_;  // [state][candidate]: x repeated
   std::vector<std::vector<double>> u_;  // [input][candidate]
