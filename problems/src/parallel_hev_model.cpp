@@ -213,6 +213,13 @@ bool ParallelHevModel::StateIncrement(const dp::Stage&, const dp::InputSet& inpu
   return true;
 }
 
+int ParallelHevModel::num_node_values() const { return constant_battery_ ? 0 : kNumSocNodeValues; }
+
+void ParallelHevModel::PrepareNodes(const dp::Stage&, const dp::StateSet& states,
+                                    double* node_values) const {
+  PrepareSocNodes(battery_, states, node_values);
+}
+
 void ParallelHevModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
   if (pairs.signals != nullptr) {
     EvaluateSignals(stage, pairs);

@@ -188,6 +188,13 @@ void PowerSplitModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& i
   on = op.engine_on;
 }
 
+int PowerSplitModel::num_node_values() const { return constant_battery_ ? 0 : kNumSocNodeValues; }
+
+void PowerSplitModel::PrepareNodes(const dp::Stage&, const dp::StateSet& states,
+                                   double* node_values) const {
+  PrepareSocNodes(battery_, states, node_values);
+}
+
 void PowerSplitModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
   if (pairs.signals != nullptr) {
     EvaluateSignals(stage, pairs);

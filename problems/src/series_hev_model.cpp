@@ -207,6 +207,13 @@ void SeriesHevModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& in
   on = g.engine_on;
 }
 
+int SeriesHevModel::num_node_values() const { return constant_battery_ ? 0 : kNumSocNodeValues; }
+
+void SeriesHevModel::PrepareNodes(const dp::Stage&, const dp::StateSet& states,
+                                  double* node_values) const {
+  PrepareSocNodes(battery_, states, node_values);
+}
+
 void SeriesHevModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
   if (pairs.signals != nullptr) {
     EvaluateSignals(stage, pairs);

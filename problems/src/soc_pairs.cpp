@@ -27,7 +27,49 @@ SocScratch& ThreadSocScratch() {
   return scratch;
 }
 
+// The SOC-dependent battery at one state for the group's input combinations 0 .. n - 1: the
+// operations of models::Battery::Current (scalar overload) and SocRate, in their order, so that
+// the numbers are bitwise theirs, fused into one pass that the compiler vectorizes (no masks, no
+// temporaries): discharge resistance when delivering power, I = 2 P / (U + sqrt(U^2 - 4 R P)),
+// the current of maximum power U / (2 R) where there is no root, then the current limits, the
+// coulombic efficiency on charging currents and SOC_k+1 = SOC + h dSOC/dt.
+void SocGroup(const models::BatteryParameters& b, double h, double soc, double ocv, double r_dis,
+              double r_chg, const double* __restrict power, const double* __restrict fuel,
+              const uint8_t* __restrict combination_ok, int64_t n, double* __restrict soc_next,
+              double* __restrict cost, uint8_t* __restrict feasible) {
+  const double max_discharge = b.max_discharge_current;
+  const double min_current = -b.max_charge_current;
+  const double eta = b.coulombic_efficiency;
+  const double capacity = b.capacity;
+  const double ocv_squared = ocv * ocv;
+  for (int64_t j = 0; j < n; ++j) {
+    const double p = power[j];
+    const double r = p > 0.0 ? r_dis : r_chg;
+    const double discriminant = ocv_squared - 4.0 * r * p;
+    const bool solvable = discriminant >= 0.0;
+    const double root = std::sqrt(discriminant > 0.0 ? discriminant : 0.0);
+    const double current = solvable ? (2.0 * p) / (ocv + root) : ocv / (2.0 * r);
+    const bool ok = solvable && current <= max_discharge && current >= min_current;
+    const double soc_rate = -(current < 0.0 ? eta * current : current) / capacity;
+    soc_next[j] = soc + h * soc_rate;
+    cost[j] = fuel[j];
+    feasible[j] = static_cast<uint8_t>(combination_ok[j] & static_cast<uint8_t>(ok));
+  }
+}
+
 }  // namespace
+
+void PrepareSocNodes(const models::Battery& battery, const dp::StateSet& states,
+                     double* node_values) {
+  const models::BatteryParameters& b = battery.parameters();
+  const int64_t n = states.size;
+  const double* soc = states.x[0];
+  for (int64_t s = 0; s < n; ++s) {
+    node_values[kOcv * n + s] = b.open_circuit_voltage(soc[s]);
+    node_values[kDischargeResistance * n + s] = b.discharge_resistance(soc[s]);
+    node_values[kChargeResistance * n + s] = b.charge_resistance(soc[s]);
+  }
+}
 
 bool IsConstantBattery(const models::Battery& battery) {
   const models::BatteryParameters& b = battery.parameters();
@@ -90,18 +132,44 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
       pairs.feasible[p] = feasible[i] != 0.0;
     }
   } else {
-    // The OCV and resistances depend on the SOC: once per state group, then the current over
-    // the group's inputs.
+    // The OCV and resistances depend on the SOC: once per state group (the node values), then
+    // the current over the group's inputs.
     SocScratch& s = ThreadSocScratch();
     const int64_t group = pairs.num_set_inputs;
     s.Resize(static_cast<Eigen::Index>(group));
     const models::BatteryParameters& b = battery.parameters();
+    auto terms = [&](int64_t g, double x, double* ocv, double* r_dis, double* r_chg) {
+      if (pairs.node_values != nullptr) {
+        *ocv = pairs.node_value(kOcv, g);
+        *r_dis = pairs.node_value(kDischargeResistance, g);
+        *r_chg = pairs.node_value(kChargeResistance, g);
+      } else {
+        *ocv = b.open_circuit_voltage(x);
+        *r_dis = b.discharge_resistance(x);
+        *r_chg = b.charge_resistance(x);
+      }
+    };
+    if (group == stride) {
+      // Groups run through the combinations in order: the powers, fuel and feasibility are read
+      // contiguously, the latter converted to bytes once for all groups.
+      uint8_t* ok_bytes = s.bytes.data();
+      for (int64_t j = 0; j < stride; ++j) ok_bytes[j] = feasible[j] != 0.0;
+      for (int64_t g = 0; g < pairs.num_set_states; ++g) {
+        const int64_t base = g * group;
+        double ocv, r_dis, r_chg;
+        terms(g, soc[base], &ocv, &r_dis, &r_chg);
+        SocGroup(b, stage.h, soc[base], ocv, r_dis, r_chg, first, fuel, ok_bytes, group,
+                 soc_next + base, pairs.cost + base, pairs.feasible + base);
+      }
+      return;
+    }
     for (int64_t g = 0; g < pairs.num_set_states; ++g) {
       const int64_t base = g * group;
       const double x = soc[base];
       for (int64_t j = 0; j < group; ++j) s.power(j) = first[index[base + j]];
-      battery.Current(b.open_circuit_voltage(x), b.discharge_resistance(x), b.charge_resistance(x),
-                      s.power, s.current, s.feasible);
+      double ocv, r_dis, r_chg;
+      terms(g, x, &ocv, &r_dis, &r_chg);
+      battery.Current(ocv, r_dis, r_chg, s.power, s.current, s.feasible);
       battery.SocRate(s.current, s.soc_rate);
       for (int64_t j = 0; j < group; ++j) {
         const int64_t p = base + j;

@@ -45,6 +45,10 @@ class ParallelHevModel final : public dp::Model {
   bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
                       const double* stage_values, double* increment, double* cost,
                       uint8_t* feasible) const override;
+  // A SOC-dependent battery's OCV and resistances, once per stage and state.
+  int num_node_values() const override;
+  void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
+                    double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
   bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
                     const double* x_next, double* const* x) const override;

@@ -18,6 +18,13 @@ namespace dpem::problems::detail {
 
 enum SocStageValue { kSocChangeOrPower = 0, kFuel = 1, kFeasible = 2, kEngineOn = 3 };
 
+// The node values (dp::Model::PrepareNodes) of a battery whose OCV and resistances depend on the
+// SOC: those three at the state's SOC (state 0), once per stage and state.
+enum SocNodeValue { kOcv = 0, kDischargeResistance = 1, kChargeResistance = 2 };
+constexpr int kNumSocNodeValues = 3;
+void PrepareSocNodes(const models::Battery& battery, const dp::StateSet& states,
+                     double* node_values);
+
 // Whether the OCV and both resistances are constant (tables of one point): the SOC change of an
 // input then does not depend on the SOC.
 bool IsConstantBattery(const models::Battery& battery);
@@ -34,7 +41,9 @@ void EvaluateBatteryPairs(const models::Battery& battery, bool constant_battery,
                           const dp::PairSet& pairs, const models::Array& power, BatteryPairs* out);
 
 // State 0 of the pairs: the next SOC, the stage's fuel as cost, and the feasibility (the
-// combination's, and with a SOC-dependent battery also the current's limits).
+// combination's, and with a SOC-dependent battery also the current's limits). A SOC-dependent
+// battery reads its OCV and resistances from the pairs' node values (PrepareSocNodes), or
+// computes them per group where a caller gives none; the numbers are the same.
 void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, const dp::Stage& stage,
                       const dp::PairSet& pairs);
 

@@ -1,0 +1,121 @@
+// The SOC problems with a SOC-dependent battery (battery.model = "table") compute its OCV and
+// resistances once per stage and state (dp::Model::PrepareNodes); the results are bitwise those
+// of the same model computing them per state group itself (a caller that gives no node values).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "dpem/dp.hpp"
+#include "dpem/models/builtin_cycles.hpp"
+#include "dpem/models/data_directory.hpp"
+#include "dpem/problems/parallel_hev.hpp"
+#include "dpem/problems/power_split.hpp"
+#include "dpem/problems/series_hev.hpp"
+
+namespace dp = dpem::dp;
+namespace models = dpem::models;
+namespace pr = dpem::problems;
+
+namespace {
+
+// The model with its node values hidden: Evaluate then receives none.
+class WithoutNodeValues final : public dp::Model {
+ public:
+  explicit WithoutNodeValues(std::shared_ptr<const dp::Model> inner) : inner_(std::move(inner)) {}
+  int num_states() const override { return inner_->num_states(); }
+  int num_inputs() const override { return inner_->num_inputs(); }
+  std::vector<std::string> signal_names() const override { return inner_->signal_names(); }
+  int num_stage_values() const override { return inner_->num_stage_values(); }
+  void PrepareStage(const dp::Stage& s, const dp::InputSet& in, double* v) const override {
+    inner_->PrepareStage(s, in, v);
+  }
+  void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override { inner_->Evaluate(s, p); }
+  bool InverseState(const dp::Stage& s, const dp::InputSet& in, const double* v, const double* xn,
+                    double* const* x) const override {
+    return inner_->InverseState(s, in, v, xn, x);
+  }
+  bool StateIncrement(const dp::Stage& s, const dp::InputSet& in, const double* v, double* inc,
+                      double* cost, uint8_t* f) const override {
+    return inner_->StateIncrement(s, in, v, inc, cost, f);
+  }
+
+ private:
+  std::shared_ptr<const dp::Model> inner_;
+};
+
+std::filesystem::path ModuleTable() {
+  return models::DataFile("components/battery_nimh6_module_ocv_r.csv");
+}
+
+void ExpectIdentical(const dp::Solution& a, const dp::Solution& b) {
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.cost_to_go_initial, b.cost_to_go_initial);
+  for (int k = 0; k < a.policy->num_stages(); ++k) {
+    for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
+      ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
+    }
+  }
+  EXPECT_TRUE(a.trajectory.states == b.trajectory.states);
+  EXPECT_TRUE(a.trajectory.signals == b.trajectory.signals);
+}
+
+// With and without the node values, 1 and 2 threads, the boundary line and the scalar reference
+// on request: one answer.
+void CheckProblem(const dp::Problem& with, bool scalar_too) {
+  ASSERT_EQ(with.model->num_node_values(), 3);
+  dp::Problem without = with;
+  without.model = std::make_shared<WithoutNodeValues>(with.model);
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLine}) {
+    if (boundary == dp::Boundary::kLine && with.grid.dims() > 1) continue;
+    dp::Options o;
+    o.boundary = boundary;
+    o.forward = dp::ForwardMode::kReoptimize;
+    o.num_threads = 1;
+    SCOPED_TRACE(dp::ToString(boundary));
+    const dp::Solution reference = dp::Solve(without, o);
+    ExpectIdentical(reference, dp::Solve(with, o));
+    o.num_threads = 2;
+    o.min_pairs_per_thread = 0;
+    ExpectIdentical(reference, dp::Solve(with, o));
+    if (scalar_too) {
+      o.implementation = dp::Implementation::kScalar;
+      ExpectIdentical(reference, dp::Solve(with, o));
+    }
+  }
+}
+
+}  // namespace
+
+TEST(SocNodeValues, ParallelHevTableBatteryIsBitwiseUnchanged) {
+  if (!std::filesystem::exists(ModuleTable())) GTEST_SKIP() << "reference data absent";
+  pr::ParallelHevParams params;
+  params.battery.model = "table";
+  params.battery.table = ModuleTable().string();
+  params.battery.modules_in_series = 40;
+  const models::Cycle cycle = models::BuiltinCycle("ece15");
+  CheckProblem(pr::ParallelHevProblem(params).Build(cycle, {101, 21}), true);
+  params.engine_state = true;  // two states: the node values are the SOC's all the same
+  CheckProblem(pr::ParallelHevProblem(params).Build(cycle, {51, 11}), false);
+}
+
+TEST(SocNodeValues, SeriesAndPowerSplitTableBatteriesAreBitwiseUnchanged) {
+  if (!std::filesystem::exists(ModuleTable())) GTEST_SKIP() << "reference data absent";
+  const models::Cycle cycle = models::BuiltinCycle("ece15");
+  pr::SeriesHevParams series;
+  series.battery.model = "table";
+  series.battery.table = ModuleTable().string();
+  series.battery.capacity_ah = 6.0;
+  series.battery.modules_in_series = 80;
+  series.battery.strings_in_parallel = 14;
+  series.soc.final_min = 0.5;  // a short cycle: any final SOC in the window
+  CheckProblem(pr::SeriesHevProblem(series).Build(cycle, {201, 21}), false);
+  pr::PowerSplitParams split;
+  split.battery.model = "table";
+  split.battery.table = ModuleTable().string();
+  split.battery.modules_in_series = 40;
+  CheckProblem(pr::PowerSplitProblem(split).Build(models::BuiltinCycle("jp1015"), {101, 11}),
+               false);
+}
