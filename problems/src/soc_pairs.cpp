@@ -1,5 +1,7 @@
 #include "detail/soc_pairs.hpp"
 
+#include "detail/soc_group.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -25,36 +27,6 @@ struct SocScratch {
 SocScratch& ThreadSocScratch() {
   thread_local SocScratch scratch;
   return scratch;
-}
-
-// The SOC-dependent battery at one state for the group's input combinations 0 .. n - 1: the
-// operations of models::Battery::Current (scalar overload) and SocRate, in their order, so that
-// the numbers are bitwise theirs, fused into one pass that the compiler vectorizes (no masks, no
-// temporaries): discharge resistance when delivering power, I = 2 P / (U + sqrt(U^2 - 4 R P)),
-// the current of maximum power U / (2 R) where there is no root, then the current limits, the
-// coulombic efficiency on charging currents and SOC_k+1 = SOC + h dSOC/dt.
-void SocGroup(const models::BatteryParameters& b, double h, double soc, double ocv, double r_dis,
-              double r_chg, const double* __restrict power, const double* __restrict fuel,
-              const uint8_t* __restrict combination_ok, int64_t n, double* __restrict soc_next,
-              double* __restrict cost, uint8_t* __restrict feasible) {
-  const double max_discharge = b.max_discharge_current;
-  const double min_current = -b.max_charge_current;
-  const double eta = b.coulombic_efficiency;
-  const double capacity = b.capacity;
-  const double ocv_squared = ocv * ocv;
-  for (int64_t j = 0; j < n; ++j) {
-    const double p = power[j];
-    const double r = p > 0.0 ? r_dis : r_chg;
-    const double discriminant = ocv_squared - 4.0 * r * p;
-    const bool solvable = discriminant >= 0.0;
-    const double root = std::sqrt(discriminant > 0.0 ? discriminant : 0.0);
-    const double current = solvable ? (2.0 * p) / (ocv + root) : ocv / (2.0 * r);
-    const bool ok = solvable && current <= max_discharge && current >= min_current;
-    const double soc_rate = -(current < 0.0 ? eta * current : current) / capacity;
-    soc_next[j] = soc + h * soc_rate;
-    cost[j] = fuel[j];
-    feasible[j] = static_cast<uint8_t>(combination_ok[j] & static_cast<uint8_t>(ok));
-  }
 }
 
 }  // namespace

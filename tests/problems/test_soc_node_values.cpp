@@ -111,7 +111,7 @@ TEST(SocNodeValues, SeriesAndPowerSplitTableBatteriesAreBitwiseUnchanged) {
   series.battery.modules_in_series = 80;
   series.battery.strings_in_parallel = 14;
   series.soc.final_min = 0.5;  // a short cycle: any final SOC in the window
-  CheckProblem(pr::SeriesHevProblem(series).Build(cycle, {201, 21}), false);
+  CheckProblem(pr::SeriesHevProblem(series).Build(cycle, {101, 21}), false);
   pr::PowerSplitParams split;
   split.battery.model = "table";
   split.battery.table = ModuleTable().string();

@@ -1,0 +1,105 @@
+#include "detail/soc_group.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+// The vectors pass only between inlined code; the ABI note does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace dpem::problems::detail {
+
+namespace {
+
+using Vec = double __attribute__((vector_size(32)));
+using Mask = int64_t __attribute__((vector_size(32)));
+
+inline Vec Splat(double v) { return Vec{v, v, v, v}; }
+
+struct GroupConstants {
+  double ocv, ocv_squared, four_r_dis, four_r_chg, peak_dis, peak_chg;
+  double max_discharge, min_current, eta, capacity, h, soc;
+};
+
+// One pair, for the lanes that do not fill a vector: the operations of a lane.
+inline void ScalarPair(const GroupConstants& g, double p, uint8_t combination_ok, double* next,
+                       uint8_t* feasible) {
+  const bool discharging = p > 0.0;
+  const double discriminant = g.ocv_squared - (discharging ? g.four_r_dis : g.four_r_chg) * p;
+  const bool solvable = discriminant >= 0.0;
+  const double root = std::sqrt(discriminant > 0.0 ? discriminant : 0.0);
+  const double root_current = (2.0 * p) / (g.ocv + root);
+  const double current = solvable ? root_current : (discharging ? g.peak_dis : g.peak_chg);
+  const bool ok = solvable && current <= g.max_discharge && current >= g.min_current;
+  const double soc_rate = -(current < 0.0 ? g.eta * current : current) / g.capacity;
+  *next = g.soc + g.h * soc_rate;
+  *feasible = static_cast<uint8_t>(combination_ok != 0 && ok);
+}
+
+// Explicit 4-wide vectors (AVX2, or two SSE2 halves in the baseline clone): the automatic
+// vectorizer unrolls this loop 8-fold for the byte stores and spills. Both branches of every
+// select are computed, each lane keeping the one the scalar code takes.
+__attribute__((target_clones("avx2", "default"))) void Group(const GroupConstants& g,
+                                                             const double* __restrict power,
+                                                             const uint8_t* __restrict ok_in,
+                                                             int64_t n, double* __restrict soc_next,
+                                                             uint8_t* __restrict feasible) {
+  const Vec zero = Splat(0.0), two = Splat(2.0);
+  const Vec ocv = Splat(g.ocv), ocv_squared = Splat(g.ocv_squared);
+  const Vec four_r_dis = Splat(g.four_r_dis), four_r_chg = Splat(g.four_r_chg);
+  const Vec peak_dis = Splat(g.peak_dis), peak_chg = Splat(g.peak_chg);
+  const Vec max_discharge = Splat(g.max_discharge), min_current = Splat(g.min_current);
+  const Vec eta = Splat(g.eta), capacity = Splat(g.capacity), h = Splat(g.h), soc = Splat(g.soc);
+  int64_t j = 0;
+  for (; j + 4 <= n; j += 4) {
+    Vec p;
+    std::memcpy(&p, power + j, sizeof p);
+    const Mask discharging = p > zero;
+    const Vec discriminant = ocv_squared - (discharging ? four_r_dis : four_r_chg) * p;
+    const Mask solvable = discriminant >= zero;
+    const Vec clamped = discriminant > zero ? discriminant : zero;
+    Vec root;
+    for (int l = 0; l < 4; ++l) root[l] = __builtin_sqrt(clamped[l]);
+    const Vec root_current = (two * p) / (ocv + root);
+    const Vec current = solvable ? root_current : (discharging ? peak_dis : peak_chg);
+    const Mask ok = solvable & (current <= max_discharge) & (current >= min_current);
+    const Vec soc_rate = -(current < zero ? eta * current : current) / capacity;
+    const Vec next = soc + h * soc_rate;
+    std::memcpy(soc_next + j, &next, sizeof next);
+    // Little endian: lane l's flag is byte l of the word.
+    uint32_t word;
+    std::memcpy(&word, ok_in + j, sizeof word);
+    const uint32_t lanes =
+        static_cast<uint32_t>(ok[0] & 1) | static_cast<uint32_t>(ok[1] & 1) << 8 |
+        static_cast<uint32_t>(ok[2] & 1) << 16 | static_cast<uint32_t>(ok[3] & 1) << 24;
+    word &= lanes;
+    std::memcpy(feasible + j, &word, sizeof word);
+  }
+  for (; j < n; ++j) ScalarPair(g, power[j], ok_in[j], soc_next + j, feasible + j);
+}
+
+}  // namespace
+
+void SocGroup(const models::BatteryParameters& b, double h, double soc, double ocv, double r_dis,
+              double r_chg, const double* power, const double* fuel, const uint8_t* combination_ok,
+              int64_t n, double* soc_next, double* cost, uint8_t* feasible) {
+  // What depends on the state and the resistance in use only, once: the same operations on the
+  // same operands as per pair.
+  GroupConstants g;
+  g.ocv = ocv;
+  g.ocv_squared = ocv * ocv;
+  g.four_r_dis = 4.0 * r_dis;
+  g.four_r_chg = 4.0 * r_chg;
+  g.peak_dis = ocv / (2.0 * r_dis);
+  g.peak_chg = ocv / (2.0 * r_chg);
+  g.max_discharge = b.max_discharge_current;
+  g.min_current = -b.max_charge_current;
+  g.eta = b.coulombic_efficiency;
+  g.capacity = b.capacity;
+  g.h = h;
+  g.soc = soc;
+  Group(g, power, combination_ok, n, soc_next, feasible);
+  std::copy_n(fuel, n, cost);
+}
+
+}  // namespace dpem::problems::detail
