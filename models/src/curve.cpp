@@ -19,20 +19,14 @@ Curve::Curve(std::vector<double> x, std::vector<double> y, const std::string& wh
                       std::to_string(x_[i]) + " follows " + std::to_string(x_[i - 1]));
     }
   }
+  axis_ = LookupAxis(x_, what);
 }
 
-double Curve::operator()(double x) const {
-  if (x <= x_.front()) return y_.front();
-  if (x >= x_.back()) return y_.back();
-  const auto it = std::upper_bound(x_.begin(), x_.end(), x);
-  const std::size_t i = static_cast<std::size_t>(it - x_.begin()) - 1;
-  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return y_[i] + t * (y_[i + 1] - y_[i]);
-}
+double Curve::operator()(double x) const { return Lookup1D(axis_, y_.data(), x); }
 
 Eigen::ArrayXd Curve::operator()(const Eigen::ArrayXd& x) const {
   Eigen::ArrayXd out(x.size());
-  for (Eigen::Index i = 0; i < x.size(); ++i) out(i) = (*this)(x(i));
+  Lookup1D(axis_, y_.data(), x, out);
   return out;
 }
 

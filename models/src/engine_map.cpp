@@ -56,7 +56,7 @@ MapEngine::MapEngine(Map2D fuel_rate_map, Curve max_torque, Curve drag_torque,
 
 void MapEngine::ComputeFiringFuelRate(const ConstArrayRef& speed, const ConstArrayRef& torque,
                                       ArrayRef out) const {
-  for (Eigen::Index i = 0; i < speed.size(); ++i) out(i) = map_(speed(i), torque(i));
+  Lookup2D(map_.x_axis(), map_.y_axis(), map_.values().data(), speed, torque, out);
 }
 
 void MapEngine::ComputeMaxTorque(const ConstArrayRef& speed, ArrayRef out) const {

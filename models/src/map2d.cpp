@@ -20,23 +20,6 @@ void CheckAxis(const std::vector<double>& a, const std::string& what, const char
   }
 }
 
-// Cell and fraction of v on axis a, clamped onto the axis.
-void Locate(const std::vector<double>& a, double v, std::size_t* i, double* t) {
-  if (a.size() == 1 || v <= a.front()) {
-    *i = 0;
-    *t = 0.0;
-    return;
-  }
-  if (v >= a.back()) {
-    *i = a.size() - 2;
-    *t = 1.0;
-    return;
-  }
-  const auto it = std::upper_bound(a.begin(), a.end(), v);
-  *i = static_cast<std::size_t>(it - a.begin()) - 1;
-  *t = (v - a[*i]) / (a[*i + 1] - a[*i]);
-}
-
 }  // namespace
 
 Map2D::Map2D(std::vector<double> x, std::vector<double> y, std::vector<double> values,
@@ -48,6 +31,8 @@ Map2D::Map2D(std::vector<double> x, std::vector<double> y, std::vector<double> v
     throw DataError(what + ": expected " + std::to_string(x_.size() * y_.size()) + " values, got " +
                     std::to_string(z_.size()));
   }
+  x_axis_ = LookupAxis(x_, what);
+  y_axis_ = LookupAxis(y_, what);
 }
 
 Map2D Map2D::FromLongFormat(const CsvTable& table, const std::string& x_column,
@@ -87,21 +72,12 @@ Map2D Map2D::FromLongFormat(const CsvTable& table, const std::string& x_column,
 }
 
 double Map2D::operator()(double x, double y) const {
-  std::size_t i, j;
-  double t, u;
-  Locate(x_, x, &i, &t);
-  Locate(y_, y, &j, &u);
-  const std::size_t ny = y_.size();
-  const std::size_t i1 = x_.size() > 1 ? i + 1 : i;
-  const std::size_t j1 = ny > 1 ? j + 1 : j;
-  const double z00 = z_[i * ny + j], z01 = z_[i * ny + j1];
-  const double z10 = z_[i1 * ny + j], z11 = z_[i1 * ny + j1];
-  return (1 - t) * ((1 - u) * z00 + u * z01) + t * ((1 - u) * z10 + u * z11);
+  return Lookup2D(x_axis_, y_axis_, z_.data(), x, y);
 }
 
 Eigen::ArrayXd Map2D::operator()(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) const {
   Eigen::ArrayXd out(x.size());
-  for (Eigen::Index k = 0; k < x.size(); ++k) out(k) = (*this)(x(k), y(k));
+  Lookup2D(x_axis_, y_axis_, z_.data(), x, y, out);
   return out;
 }
 

@@ -12,12 +12,12 @@
 namespace dpem::models::detail {
 
 inline void EvaluateCurve(const Curve& curve, const ConstArrayRef& x, ArrayRef y) {
-  for (Eigen::Index i = 0; i < x.size(); ++i) y(i) = curve(x(i));
+  Lookup1D(curve.axis(), curve.y().data(), x, y);
 }
 
 inline void EvaluateMap(const Map2D& map, const ConstArrayRef& x, const ConstArrayRef& y,
                         ArrayRef z) {
-  for (Eigen::Index i = 0; i < x.size(); ++i) z(i) = map(x(i), y(i));
+  Lookup2D(map.x_axis(), map.y_axis(), map.values().data(), x, y, z);
 }
 
 // Array arguments of one call must have one entry per operating point; a mismatch is a

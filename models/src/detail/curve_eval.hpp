@@ -16,7 +16,7 @@ inline void EvaluateInto(const Curve& curve, const ConstArrayRef& x, ArrayRef y)
     y.setConstant(curve.y().front());
     return;
   }
-  for (Eigen::Index i = 0; i < x.size(); ++i) y(i) = curve(x(i));
+  Lookup1D(curve.axis(), curve.y().data(), x, y);
 }
 
 }  // namespace dpem::models::detail

@@ -1,11 +1,13 @@
 // A piecewise-linear curve y(x) through strictly increasing breakpoints (a full-load torque curve,
-// an OCV(SOC) table). Outside the breakpoints the end values are held: callers check limits
-// such as the speed range themselves, with lo() and hi().
+// an OCV(SOC) table): the 1-D look-up of lookup.hpp. Outside the breakpoints the end values are
+// held: callers check limits such as the speed range themselves, with lo() and hi().
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "dpem/models/lookup.hpp"
 
 namespace dpem::models {
 
@@ -28,9 +30,12 @@ class Curve {
   double max_value() const;
   double min_value() const;
   bool empty() const { return x_.empty(); }
+  // The breakpoints as a look-up axis (Lookup1D(axis(), y().data(), ...) is this curve).
+  const LookupAxis& axis() const { return axis_; }
 
  private:
   std::vector<double> x_, y_;
+  LookupAxis axis_;
 };
 
 }  // namespace dpem::models

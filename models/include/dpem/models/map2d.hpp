@@ -1,11 +1,13 @@
 // A map z(x, y) on a rectilinear grid (fuel rate over engine speed and torque, efficiency over
-// motor speed and torque), interpolated bilinearly. Outside the grid the point is clamped onto
-// it; callers check the operating range with contains().
+// motor speed and torque), interpolated bilinearly: the 2-D look-up of lookup.hpp. Outside the
+// grid the point is clamped onto it; callers check the operating range with contains().
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "dpem/models/lookup.hpp"
 
 namespace dpem::models {
 
@@ -33,9 +35,14 @@ class Map2D {
   const std::vector<double>& y() const { return y_; }
   double at(std::size_t i, std::size_t j) const { return z_[i * y_.size() + j]; }
   bool empty() const { return z_.empty(); }
+  // The grid as look-up axes (Lookup2D(x_axis(), y_axis(), values().data(), ...) is this map).
+  const LookupAxis& x_axis() const { return x_axis_; }
+  const LookupAxis& y_axis() const { return y_axis_; }
+  const std::vector<double>& values() const { return z_; }
 
  private:
   std::vector<double> x_, y_, z_;
+  LookupAxis x_axis_, y_axis_;
 };
 
 }  // namespace dpem::models
