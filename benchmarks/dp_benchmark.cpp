@@ -21,6 +21,7 @@
 #include "dpem/dp.hpp"
 #include "dpem/dp/openmp_wait.hpp"
 #include "dpem/models/builtin_cycles.hpp"
+#include "dpem/models/data_directory.hpp"
 #include "dpem/problems/parallel_hev.hpp"
 #include "kernel_floor.hpp"
 
@@ -180,6 +181,34 @@ void FloorTable(const std::vector<std::pair<int, int>>& grids) {
   }
 }
 
+// The parallel HEV with the SOC-dependent battery (battery.model = "table": the NiMH module
+// table of the reference data, 40 modules in series) beside the floor with an inline
+// SOC-dependent battery.
+void SocTablesTable(bool quick) {
+  const int nx = quick ? 401 : 1001, nu = quick ? 101 : 201;
+  std::printf(
+      "\n### 1 state with SOC tables: parallel HEV, battery.model = \"table\" (NiMH module x 40), "
+      "%d x %d, boundary none\n\n",
+      nx, nu);
+  std::printf(
+      "| threads | backward s | total s | (x, u) pairs/s | peak RSS MiB | inline-battery floor s | "
+      "backward / floor | cost |\n|---|---|---|---|---|---|---|---|\n");
+  pr::ParallelHevParams params;
+  params.battery.model = "table";
+  params.battery.table = models::DataFile("components/battery_nimh6_module_ocv_r.csv").string();
+  params.battery.modules_in_series = 40;
+  const dp::Problem p = ParallelHev(nx, nu, params);
+  for (int threads : {1, 2}) {
+    const Run r = Best([&] { return dp::Solve(p, Plain(threads)); });
+    double floor = INFINITY;
+    for (int k = 0; k < g_repeat; ++k)
+      floor = std::min(floor, dpem::bench::InlineBatteryFloorSeconds(p, threads));
+    std::printf("| %d | %.3f | %.3f | %.3g | %.0f | %.3f | %.2f | %.17g |\n", r.threads, r.backward,
+                r.total(), r.pairs_per_second(), PeakRssMiB(), floor, r.backward / floor, r.cost);
+    std::fflush(stdout);
+  }
+}
+
 void StatesTable(bool quick) {
   std::printf(
       "\n### More states: parallel HEV with the engine state and the previous gear (level "
@@ -249,7 +278,7 @@ void ScalingTable(bool quick) {
 int main(int argc, char** argv) {
   dp::PreferShortOpenMpSpinning(argv);
   bool quick = false;
-  std::string only;  // one table: grids, variants, floor, states or scaling
+  std::string only;  // one table: grids, variants, floor, soc-tables, states or scaling
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -260,7 +289,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: dp_benchmark [--quick] [--repeat R] "
-                   "[--only grids|variants|floor|states|scaling]\n");
+                   "[--only grids|variants|floor|soc-tables|states|scaling]\n");
       return 2;
     }
   }
@@ -278,6 +307,7 @@ int main(int argc, char** argv) {
     }
     if (want("floor")) FloorTable({{101, 21}, {401, 101}, {1001, 201}, {2001, 401}});
   }
+  if (want("soc-tables")) SocTablesTable(quick);
   if (want("states")) StatesTable(quick);
   if (want("scaling")) ScalingTable(quick);
   return 0;

@@ -18,4 +18,13 @@ double KernelFloorSeconds(const dp::Problem& problem, int threads);
 // cost, this / KernelFloorSeconds what the rules cost.
 double KernelWithRulesSeconds(const dp::Problem& problem, int threads);
 
+// The floor of a one-state problem whose next state depends on the state through a battery: the
+// bare interpolate-add-minimize sweep where each pair's next SOC comes from an inline
+// internal-resistance battery with SOC-dependent OCV and resistance (affine in the SOC, once per
+// node), I = (U - sqrt(U^2 - 4 R P)) / (2 R) and SOC_k+1 = SOC - h I / Q_0 (a sqrt and a
+// division per pair, infeasible where U^2 < 4 R P). The pairs' battery powers and fuel are the
+// problem's stage values 0 and 1 (the SOC problems' layout with a SOC-dependent battery) at a
+// stage of high demand; no other rules. Returns the seconds of the num_stages sweeps.
+double InlineBatteryFloorSeconds(const dp::Problem& problem, int threads);
+
 }  // namespace dpem::bench

@@ -1,10 +1,10 @@
 #include "detail/soc_pairs.hpp"
 
-#include "detail/soc_group.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "detail/soc_group.hpp"
 
 namespace dpem::problems::detail {
 
