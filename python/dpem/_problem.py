@@ -34,11 +34,14 @@ class Stage:
     consecutive pairs with the same state (pair p = g * group_size + i), the inputs running
     through the same combinations in every group, so x[i].reshape(groups, group_size) puts the
     states in rows. A model may use this (state-only terms once per row) or ignore it.
+    nodes: with a Problem's `nodes` function, the values it returned for the pairs' states: a list
+    of num_node_values arrays, one entry per pair (the group's value repeated); else None.
     """
 
-    __slots__ = ("k", "h", "time", "num_stages", "signals", "size", "groups", "group_size")
+    __slots__ = ("k", "h", "time", "num_stages", "signals", "size", "groups", "group_size",
+                 "nodes")
 
-    def __init__(self, k, h, time, num_stages, signals, size, groups, group_size):
+    def __init__(self, k, h, time, num_stages, signals, size, groups, group_size, nodes=None):
         self.k = k
         self.h = h
         self.time = time
@@ -47,6 +50,7 @@ class Stage:
         self.size = size
         self.groups = groups
         self.group_size = group_size
+        self.nodes = nodes
 
     @property
     def last(self):
@@ -183,12 +187,19 @@ class Problem:
       inverse: optional, for the boundary line: inverse(x_next, u, w, stage) -> x, the state from
         which each input reaches the target x_next (a list of floats), NaN where none does.
         Without it the solver inverts the model numerically (more model calls).
+      nodes: optional, the state-only part of the model: nodes(x, w, stage) -> a list of
+        num_node_values arrays, one value per state of x (x a list of arrays, one per state, one
+        value per state of a block). Called once per stage and block of states (every grid node
+        once per stage in the backward sweep, the reached state in the forward run); the model
+        reads the values as stage.nodes, one array per value with one entry per pair. What depends
+        on the state alone (a battery's OCV(SOC), R(SOC)) is then not recomputed for every input.
+      num_node_values: how many arrays `nodes` returns.
       bound_tolerance: absolute tolerance of state_bounds and final_box.
     """
 
     def __init__(self, model, states, inputs, num_stages=None, h=1.0, exogenous=None,
                  initial_state=None, final_box=None, terminal_cost=None, state_bounds=None,
-                 signals=(), inverse=None, bound_tolerance=1e-9):
+                 signals=(), inverse=None, bound_tolerance=1e-9, nodes=None, num_node_values=1):
         if not callable(model):
             raise TypeError("model: expected a function model(x, u, w, stage)")
         self.model = model
@@ -230,6 +241,12 @@ class Problem:
         if inverse is not None and not callable(inverse):
             raise TypeError("inverse: expected a function inverse(x_next, u, w, stage)")
         self.inverse = inverse
+        if nodes is not None and not callable(nodes):
+            raise TypeError("nodes: expected a function nodes(x, w, stage)")
+        self.nodes = nodes
+        self.num_node_values = int(num_node_values)
+        if nodes is not None and self.num_node_values < 1:
+            raise ValueError("num_node_values: expected >= 1, got %d" % self.num_node_values)
         self.bound_tolerance = float(bound_tolerance)
 
     @property
@@ -258,6 +275,8 @@ class Problem:
         elif self.terminal_cost is not None:
             p.set_terminal_table(np.asarray(self.terminal_cost, dtype=float))
         p.set_model(self.model, self.inverse, terminal, self.signals, Stage, _exogenous_type(names))
+        if self.nodes is not None:
+            p.set_nodes(self.nodes, self.num_node_values)
         if self.state_bounds is not None:
             lower, upper = self.state_bounds
             p.set_bounds(None if lower is None else np.asarray(lower, dtype=float),

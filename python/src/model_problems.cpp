@@ -190,6 +190,12 @@ void RegisterModelProblems(py::module_& m) {
              p.spec.stage_type = std::move(stage_type);
              p.spec.exogenous_type = std::move(exogenous_type);
            })
+      .def("set_nodes",
+           [](ModelProblem& p, py::object nodes, int num_node_values) {
+             if (num_node_values < 1) throw py::value_error("num_node_values: expected >= 1");
+             p.spec.nodes = std::move(nodes);
+             p.spec.num_node_values = num_node_values;
+           })
       .def("add_state",
            [](ModelProblem& p, const std::string& name, const dp::Axis& axis) {
              p.spec.state_names.push_back(name);

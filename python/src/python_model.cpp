@@ -20,13 +20,17 @@ py::array_t<double> Copy(const double* data, int64_t size) {
 
 }  // namespace
 
-PythonModel::PythonModel(PythonModelSpec spec) : spec_(std::move(spec)) {}
+PythonModel::PythonModel(PythonModelSpec spec) : spec_(std::move(spec)) {
+  for (int v = 0; v < spec_.num_node_values; ++v) {
+    node_value_names_.push_back("node value " + std::to_string(v));
+  }
+}
 
 PythonModel::~PythonModel() {
   if (!Py_IsInitialized()) {
     // At interpreter exit the objects are gone with it; releasing them would crash.
-    for (py::object* o : {&spec_.function, &spec_.inverse, &spec_.terminal, &spec_.stage_type,
-                          &spec_.exogenous_type}) {
+    for (py::object* o : {&spec_.function, &spec_.inverse, &spec_.nodes, &spec_.terminal,
+                          &spec_.stage_type, &spec_.exogenous_type}) {
       o->release();
     }
     return;
@@ -34,6 +38,7 @@ PythonModel::~PythonModel() {
   py::gil_scoped_acquire gil;
   spec_.function = py::object();
   spec_.inverse = py::object();
+  spec_.nodes = py::object();
   spec_.terminal = py::object();
   spec_.stage_type = py::object();
   spec_.exogenous_type = py::object();
@@ -62,9 +67,21 @@ void PythonModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) con
   py::list u(static_cast<std::size_t>(num_inputs()));
   for (int j = 0; j < num_inputs(); ++j) u[static_cast<std::size_t>(j)] = Copy(pairs.u[j], n);
   const bool signals = pairs.signals != nullptr;
-  py::object result =
-      spec_.function(x, u, Exogenous(stage),
-                     StageObject(stage, signals, n, pairs.num_set_states, pairs.num_set_inputs));
+  py::object stage_object =
+      StageObject(stage, signals, n, pairs.num_set_states, pairs.num_set_inputs);
+  if (pairs.node_values != nullptr && num_node_values() > 0) {
+    // The groups' values, one entry per pair, so that an element-wise model uses them as is.
+    py::list nodes(static_cast<std::size_t>(spec_.num_node_values));
+    const int64_t group = std::max<int64_t>(pairs.num_set_inputs, 1);
+    for (int v = 0; v < spec_.num_node_values; ++v) {
+      py::array_t<double> a(static_cast<py::ssize_t>(n));
+      double* d = a.mutable_data();
+      for (int64_t p = 0; p < n; ++p) d[p] = pairs.node_value(v, p / group);
+      nodes[static_cast<std::size_t>(v)] = a;
+    }
+    stage_object.attr("nodes") = nodes;
+  }
+  py::object result = spec_.function(x, u, Exogenous(stage), stage_object);
   OutputTargets t;
   t.size = n;
   t.stage = stage.k;
@@ -81,6 +98,27 @@ void PythonModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) con
     std::vector<double> g(static_cast<std::size_t>(n));
     TerminalCosts(pairs.x_next, n, g.data());
     for (int64_t p = 0; p < n; ++p) pairs.cost[p] += g[static_cast<std::size_t>(p)];
+  }
+}
+
+void PythonModel::PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
+                               double* node_values) const {
+  py::gil_scoped_acquire gil;
+  const int64_t n = states.size;
+  py::list x(static_cast<std::size_t>(num_states()));
+  for (int i = 0; i < num_states(); ++i) x[static_cast<std::size_t>(i)] = Copy(states.x[i], n);
+  py::object result = spec_.nodes(x, Exogenous(stage), StageObject(stage, false, n, n, 1));
+  std::vector<double*> dest(static_cast<std::size_t>(spec_.num_node_values));
+  for (int v = 0; v < spec_.num_node_values; ++v) {
+    dest[static_cast<std::size_t>(v)] = node_values + v * n;
+  }
+  try {
+    StoreStates(result, "of nodes", n, node_value_names_, dest.data());
+  } catch (py::type_error& e) {
+    throw py::type_error(std::string(e.what()) + " (nodes, stage " + std::to_string(stage.k) + ")");
+  } catch (py::value_error& e) {
+    throw py::value_error(std::string(e.what()) + " (nodes, stage " + std::to_string(stage.k) +
+                          ")");
   }
 }
 

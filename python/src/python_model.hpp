@@ -22,6 +22,12 @@ struct PythonModelSpec {
   // Optional, for the boundary line: g(x_next, u, w, stage) -> x, the states from which each
   // input combination reaches the target x_next (a list of floats); NaN where none does.
   py::object inverse = py::none();
+  // Optional, the state-only part (dp::Model::PrepareNodes): nodes(x, w, stage) -> values, a
+  // list of num_node_values arrays with one value per state of x (x a list of arrays, one per
+  // state, one value per state of the block), called once per stage and block of states; the
+  // model reads them as stage.nodes, one array per value with one entry per pair.
+  py::object nodes = py::none();
+  int num_node_values = 0;
   // Optional terminal cost G(x) over arrays of final states, added to the cost of the last stage
   // at the continuous next state (vectorized, where the C++ interface takes one state per call).
   py::object terminal = py::none();
@@ -47,6 +53,9 @@ class PythonModel final : public dp::Model {
   int num_states() const override { return static_cast<int>(spec_.state_names.size()); }
   int num_inputs() const override { return static_cast<int>(spec_.input_names.size()); }
   std::vector<std::string> signal_names() const override { return spec_.signal_names; }
+  int num_node_values() const override { return spec_.nodes.is_none() ? 0 : spec_.num_node_values; }
+  void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
+                    double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
   bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
                     const double* x_next, double* const* x) const override;
@@ -62,6 +71,7 @@ class PythonModel final : public dp::Model {
   py::object Exogenous(const dp::Stage& stage) const;
 
   PythonModelSpec spec_;
+  std::vector<std::string> node_value_names_;  // for the errors
 };
 
 }  // namespace dpem::python
