@@ -42,8 +42,8 @@ def test_nodes_give_the_per_pair_result(boundary, threads):
     def nodes(x, w, stage):
         return [efficiency(x[0])]
 
-    options = dict(boundary=boundary, threads=threads, min_pairs_per_thread=0, forward="reoptimize",
-                   store_cost_to_go=True)
+    options = dict(boundary=boundary, threads=threads, min_pairs_per_thread=0,
+                   forward="reoptimize", store_cost_to_go=True)
     a = dpem.solve(problem(per_pair_model), **options)
     b = dpem.solve(problem(node_model, nodes), **options)
     assert a.ok and b.ok, (a.message, b.message)
