@@ -23,7 +23,7 @@ std::string Line(const char* label, const char* format, double value) {
 
 std::string FormatSummary(const problems::Summary& s) {
   std::string out = s.problem + " on " + s.cycle + " (" + s.controller + "): " +
-                    (s.status == dp::Status::kOptimal ? "optimal" : dp::ToString(s.status)) + "\n";
+                    s.StatusName() + "\n";
   if (!dp::HasTrajectory(s.status)) return out + "  " + s.message + "\n";
   if (s.status != dp::Status::kOptimal) out += "  " + s.message + "\n";
   out += Line("distance", "%.3f km", s.distance_km);

@@ -6,7 +6,7 @@
 //     the optimum that follows from convexity;
 //   - the parallel HEV on the NEDC, SOC box [0.5, 0.6], against the finest default solve.
 //
-//   ./build/release/examples/final_constraints [--quick]
+//   ./build/release/examples/final_constraints [--quick | --conventions]
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -168,13 +168,65 @@ void Hev(const std::vector<int>& grids, int reference_points) {
   }
 }
 
+// DPM's conventions against the defaults, on the two storages (41^2) and the HEV (201 points).
+void Conventions() {
+  struct Convention {
+    const char* name;
+    dp::Boundary boundary;
+    dp::FinalConstraint final_constraint;
+    double infeasible_cost;
+    dp::ForwardMode forward;
+    int exact_final_stages;
+  };
+  const double inf = INFINITY;
+  const std::vector<Convention> conventions = {
+      {"levelset, default", dp::Boundary::kLevelSet, dp::FinalConstraint::kContinuous, inf,
+       dp::ForwardMode::kReoptimize, 2},
+      {"levelset, box on the nodes", dp::Boundary::kLevelSet, dp::FinalConstraint::kNodes, inf,
+       dp::ForwardMode::kReoptimize, 2},
+      {"levelset, box on the nodes, DPM's forward run", dp::Boundary::kLevelSet,
+       dp::FinalConstraint::kNodes, inf, dp::ForwardMode::kInterpolatePolicy, 0},
+      {"none, default", dp::Boundary::kNone, dp::FinalConstraint::kContinuous, inf,
+       dp::ForwardMode::kReoptimize, 2},
+      {"none, box on the nodes, MyInf 1e3, DPM's forward run", dp::Boundary::kNone,
+       dp::FinalConstraint::kNodes, 1e3, dp::ForwardMode::kInterpolatePolicy, 0},
+  };
+  const dpem::problems::ParallelHevProblem hev;
+  const dpem::models::Cycle cycle = dpem::models::BuiltinCycle("nedc");
+  const dp::Problem hev_problem = hev.Build(cycle, {201, 0});
+  const dp::Problem storages = Storages(41);
+  const double exact = 20 * (0.87 * 0.87 + 0.725 * 0.725);
+  std::printf(
+      "\nDPM's conventions: cost, relative error (two storages, 41^2) and fuel (HEV, 201 "
+      "points)\n\n| convention | storages: cost | error | HEV: fuel kg | final SOC |\n"
+      "|---|---:|---:|---:|---:|\n");
+  for (const Convention& c : conventions) {
+    dp::Options o = hev.DefaultOptions();
+    o.boundary = c.boundary;
+    o.final_constraint = c.final_constraint;
+    o.infeasible_cost = c.infeasible_cost;
+    o.forward = c.forward;
+    o.exact_final_stages = c.exact_final_stages;
+    const dp::Solution a = dp::Solve(storages, o);
+    const dp::Solution b = dp::Solve(hev_problem, o);
+    std::printf("| %s | %.5f%s | %s | %.5f%s | %.5f |\n", c.name, a.cost, a.ok() ? "" : " (out)",
+                Cell(a, exact).c_str(), b.cost, b.ok() ? "" : " (out)",
+                b.final_state.size() > 0 ? b.final_state(0) : NAN);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--conventions") == 0) {
+    Conventions();
+    return 0;
+  }
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   Lq(quick ? std::vector<int>{51, 201} : std::vector<int>{51, 201, 801});
   TwoStates(quick ? std::vector<int>{21, 41} : std::vector<int>{21, 41, 81, 121});
   Hev(quick ? std::vector<int>{61, 201} : std::vector<int>{61, 201, 1001, 4001},
       quick ? 401 : 8001);
+  Conventions();
   return 0;
 }

@@ -265,6 +265,10 @@ EnergyAccounting PowerSplitProblem::Accounting() const {
 
 dp::Options PowerSplitProblem::DefaultOptions() const {
   dp::Options o;
+  // The charge-sustaining SOC box: the boundary line on one state (it keeps the box on coarse
+  // grids, where the plain method loses the feasible set); with the engine state (two states, no
+  // line) the plain method, whose forward run is the more robust there.
+  o.boundary = params_.engine_state ? dp::Boundary::kNone : dp::Boundary::kLine;
   // Interpolating the stored policy between the off speed 0 and the idle speed would ask for
   // speeds the engine cannot run at: re-optimize each forward stage instead.
   o.forward = dp::ForwardMode::kReoptimize;

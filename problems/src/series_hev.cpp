@@ -303,6 +303,10 @@ EnergyAccounting SeriesHevProblem::Accounting() const {
 
 dp::Options SeriesHevProblem::DefaultOptions() const {
   dp::Options o;
+  // The charge-sustaining SOC box: the boundary line on one state (it keeps the box on coarse
+  // grids, where the plain method loses the feasible set); with the engine state (two states, no
+  // line) the plain method, whose forward run is the more robust there.
+  o.boundary = params_.engine_state ? dp::Boundary::kNone : dp::Boundary::kLine;
   o.forward = dp::ForwardMode::kReoptimize;
   return o;
 }

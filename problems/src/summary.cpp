@@ -147,9 +147,14 @@ Summary SummarizeSimulation(const PowertrainProblem& problem, const models::Cycl
   return s;
 }
 
+std::string Summary::StatusName() const {
+  if (status == dp::Status::kOptimal && controller != "dp") return "completed";
+  return dp::ToString(status);
+}
+
 nlohmann::json Summary::ToJson() const {
   nlohmann::json j;
-  j["status"] = status == dp::Status::kOptimal ? "optimal" : dp::ToString(status);
+  j["status"] = StatusName();
   j["message"] = message;
   j["problem"] = problem;
   j["cycle"] = cycle;

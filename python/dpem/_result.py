@@ -11,7 +11,8 @@ class Result:
     status is "optimal"; "infeasible" with a message saying from which stage on no state
     reaches the final box; or "final_constraint_violated" when the run completed but its final
     state lies outside the final box (the message gives the distance; the trajectory is whole, but
-    no optimum). Each is an outcome, not an exception; `ok` is true only for "optimal".
+    no optimum). Each is an outcome, not an exception; `ok` is true only for "optimal" (and for
+    "completed", the status of a causal controller that ran the whole cycle in a comparison).
     The trajectory has N stages:
       time        t_0 .. t_N (N+1 values)
       states      dict name -> x_0 .. x_N (N+1 values)
@@ -52,8 +53,9 @@ class Result:
 
     @property
     def ok(self):
-        """True when the status is optimal."""
-        return self.status == "optimal"
+        """True when the status is optimal (for a causal controller of a comparison, which is no
+        optimum: completed)."""
+        return self.status in ("optimal", "completed")
 
     @property
     def cycle(self):

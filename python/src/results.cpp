@@ -149,9 +149,15 @@ py::dict Policy(const SolveRecord& r, int k) {
 void RegisterResults(py::module_& m) {
   py::class_<SolveRecord, std::shared_ptr<SolveRecord>>(
       m, "Solved", "The C++ record of a solve; dpem.Result wraps it.")
-      .def_property_readonly(
-          "status",
-          [](const SolveRecord& r) { return std::string(dp::ToString(r.solution.status)); })
+      .def_property_readonly("status",
+                             [](const SolveRecord& r) {
+                               // As summary.json spells it ("completed" for a causal controller's
+                               // whole run).
+                               if (r.summary.is_object() && r.summary.contains("status")) {
+                                 return r.summary["status"].get<std::string>();
+                               }
+                               return std::string(dp::ToString(r.solution.status));
+                             })
       .def_property_readonly("message", [](const SolveRecord& r) { return r.solution.message; })
       .def_property_readonly("infeasible_stage",
                              [](const SolveRecord& r) { return r.solution.infeasible_stage; })

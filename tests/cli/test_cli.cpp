@@ -236,7 +236,7 @@ TEST_F(Cli, CompareWritesTheTableTheFilesAndThePlots) {
           "solve_time_s", "pairs_evaluated", "peak_bytes", "options", "gap_to_dp_percent"}) {
       EXPECT_TRUE(c.contains(key)) << kControllers[i] << ": " << key;
     }
-    EXPECT_EQ(c["status"], "optimal");
+    EXPECT_EQ(c["status"], kControllers[i] == std::string("dp") ? "optimal" : "completed");
     EXPECT_EQ(Lines(dir_ / ("trajectory_" + kControllers[i] + ".csv")), 1 + 195 + 1);
   }
   EXPECT_EQ(j["controllers"][0]["gap_to_dp_percent"], 0.0);

@@ -56,7 +56,7 @@ TEST_F(CliSdp, WritesThePolicyItsStatisticsAndTheRunOnATestCycle) {
   EXPECT_EQ(Lines(dir_ / "driver_states.csv"), 1 + driver_states);
   EXPECT_GT(j["history"].size(), 0u);
   EXPECT_EQ(j["evaluation"]["cycle"], "jp1015");
-  EXPECT_EQ(j["evaluation"]["status"], "optimal");
+  EXPECT_EQ(j["evaluation"]["status"], "completed");  // a causal controller: no optimum
   std::ifstream summary_in(dir_ / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(summary_in);
   EXPECT_EQ(s["controller"], "sdp");
@@ -99,7 +99,7 @@ TEST_F(CliSdp, CompareRunsTheSdpTrainedOnOtherCycles) {
   ASSERT_EQ(j["controllers"].size(), 3u);
   const nlohmann::json& s = j["controllers"][2];
   EXPECT_EQ(s["name"], "sdp");
-  EXPECT_EQ(s["status"], "optimal");
+  EXPECT_EQ(s["status"], "completed");
   EXPECT_EQ(s["cycle"], "jp1015");
   // A causal policy does not beat DP on the cycle DP knows in full (beyond DP's grid error).
   EXPECT_GT(s["gap_to_dp_percent"].get<double>(), -0.5);

@@ -92,7 +92,8 @@ TEST(Compare, EveryEntryCarriesTheSummaryKeysAndItsOwnColumns) {
           "distance_km", "solve_time_s", "pairs_evaluated", "peak_bytes", "options"}) {
       EXPECT_TRUE(e.contains(key)) << e["name"] << ": " << key;
     }
-    EXPECT_EQ(e["status"], "optimal");
+    // Only DP's result is an optimum; a causal controller's run is complete.
+    EXPECT_EQ(e["status"], e["name"] == "dp" ? "optimal" : "completed") << e["name"];
   }
   // ECMS, adaptive ECMS and PMP record their factor stage by stage, PMP its co-state.
   for (const char* name : {"ecms", "aecms", "pmp"}) {

@@ -50,11 +50,12 @@ struct Solved {
 };
 
 Solved SolveSeries(const models::Cycle& cycle, const pr::SeriesHevParams& params,
-                   pr::GridSettings grids = {}) {
+                   pr::GridSettings grids = {}, const dp::Boundary* boundary = nullptr) {
   Solved s{pr::SeriesHevProblem(params), cycle, {}, {}, {}};
   s.dp_problem = s.problem.Build(s.cycle, grids);
   dp::Options o = s.problem.DefaultOptions();
   o.num_threads = 1;
+  if (boundary != nullptr) o.boundary = *boundary;
   s.solution = dp::Solve(s.dp_problem, o);
   if (s.solution.ok()) {
     s.summary = pr::SummarizeSolution(s.problem, s.cycle, s.dp_problem, s.solution, grids);
@@ -220,7 +221,9 @@ TEST(SeriesHev, EnergyBalanceOfTheSignalsCloses) {
 
 TEST(SeriesHev, StartCostsReduceTheNumberOfStarts) {
   const models::Cycle cycle = models::Jp1015Cycle();
-  const Solved free_starts = SolveSeries(cycle, pr::SeriesHevParams(), {201, 21});
+  // The engine-state variant has two states, so both solve with the plain method (no line).
+  const dp::Boundary none = dp::Boundary::kNone;
+  const Solved free_starts = SolveSeries(cycle, pr::SeriesHevParams(), {201, 21}, &none);
   pr::SeriesHevParams p;
   p.engine_state = true;
   p.start_fuel = 5e-3;

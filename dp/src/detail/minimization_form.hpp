@@ -26,6 +26,11 @@ class MinimizationModel final : public Model {
                     double* stage_values) const override {
     inner_->PrepareStage(stage, inputs, stage_values);
   }
+  int num_node_values() const override { return inner_->num_node_values(); }
+  void PrepareNodes(const Stage& stage, const StateSet& states,
+                    double* node_values) const override {
+    inner_->PrepareNodes(stage, states, node_values);
+  }
   void Evaluate(const Stage& stage, const PairSet& pairs) const override;
   bool InverseState(const Stage& stage, const InputSet& inputs, const double* stage_values,
                     const double* x_next, double* const* x) const override;

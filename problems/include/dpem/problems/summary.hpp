@@ -43,6 +43,10 @@ struct Summary {
 
   // The keys of summary.json (see the README).
   nlohmann::json ToJson() const;
+  // The status as summary.json and the reports spell it: a causal controller's run that went
+  // through the whole cycle is "completed", not "optimal" (only DP's result, with its constraints
+  // kept, is an optimum); otherwise dp::ToString.
+  std::string StatusName() const;
 };
 
 // The fuel and energy figures of a trajectory (status, times and options are left to the caller).
