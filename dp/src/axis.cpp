@@ -56,6 +56,12 @@ Axis Axis::Points(std::vector<double> points) {
   return axis;
 }
 
+Axis Axis::Discrete(std::vector<double> labels) {
+  Axis axis = Points(std::move(labels));
+  axis.discrete_ = true;
+  return axis;
+}
+
 void Axis::Finish() { last_ = static_cast<int>(points_.size()) - 1; }
 
 bool Axis::LocateSorted(double x, int* cell, double* t) const {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -20,8 +21,10 @@ namespace dpem::dp::detail {
 
 namespace {
 
-// One thread's buffers for a block of at most `capacity` pairs.
-struct Workspace {
+// One thread's buffers for a block of at most `capacity` pairs. Aligned and built by its own
+// thread (see BackwardSet): the minimizer writes its small scratch arrays at every pair, and
+// sharing a cache line with another thread's would serialize the threads.
+struct alignas(64) Workspace {
   Workspace(const Problem& problem, const Options& options, int64_t capacity)
       : minimizer(problem, options) {
     const int n = problem.grid.dims();
@@ -94,10 +97,25 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
 
   StageTables tables(problem, options, store_tables);
   InputTable inputs(problem, capacity);
-  std::vector<Workspace> workspaces;
-  workspaces.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) workspaces.emplace_back(problem, options, capacity);
-  tables.FillTerminal(workspaces[0].minimizer);
+  // Each thread allocates its own workspace, so that its buffers come from that thread's
+  // allocator arena and pages: none shares a cache line with another thread's.
+  std::vector<std::unique_ptr<Workspace>> workspaces(static_cast<std::size_t>(threads));
+  std::exception_ptr setup_error;
+#pragma omp parallel num_threads(threads)
+  {
+    try {
+      workspaces[static_cast<std::size_t>(omp_get_thread_num())] =
+          std::make_unique<Workspace>(problem, options, capacity);
+    } catch (...) {
+#pragma omp critical(dpem_backward_setup)
+      if (!setup_error) setup_error = std::current_exception();
+    }
+  }
+  if (setup_error) std::rethrow_exception(setup_error);
+  for (auto& w : workspaces) {  // a thread the runtime did not start
+    if (!w) w = std::make_unique<Workspace>(problem, options, capacity);
+  }
+  tables.FillTerminal(workspaces[0]->minimizer);
   BoundaryLines* lines = tables.lines();
   // The lines' own buffers (one state over all inputs), only for the boundary line.
   std::optional<PointEvaluator> line_evaluator;
@@ -145,7 +163,7 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : feasible_points, input_points, pairs)
     for (int64_t b = 0; b < num_blocks; ++b) {
       if (abort) continue;
-      Workspace& ws = workspaces[static_cast<std::size_t>(omp_get_thread_num())];
+      Workspace& ws = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
       try {
         ws.minimizer.SetStage(k + 1, next_table, next_level, use_line ? &next_line : nullptr);
         const int64_t first = b * states_per_block;

@@ -90,6 +90,7 @@ GridReport CheckGrid(const Problem& problem, const GridCheckOptions& options) {
         ++report.pairs_feasible;
         for (int i = 0; i < n; ++i) {
           const auto is = static_cast<std::size_t>(i);
+          if (problem.grid.axis(i).is_discrete()) continue;  // labels: no spacing to resolve
           const double dx = evaluator.x_next()[i][c] - x[is];
           const double step = std::abs(dx);
           if (!(step > zero[is])) continue;

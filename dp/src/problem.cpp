@@ -115,6 +115,11 @@ std::string Problem::Validate() const {
         << " lies outside its grid [" << a.lo() << ", " << a.hi() << "]";
       return e.str();
     }
+    if (a.is_discrete() && t != 0.0 && t != 1.0) {
+      e << "Problem.initial_state: " << grid.name(ii) << " = " << initial_state(i)
+        << " is not one of the labels of this discrete state";
+      return e.str();
+    }
   }
   if (!(bound_tolerance >= 0.0) || !std::isfinite(bound_tolerance)) {
     e << "Problem.bound_tolerance: must be finite and >= 0, got " << bound_tolerance;

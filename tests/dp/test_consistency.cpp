@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "dpem/dp.hpp"
 #include "final_state_problems.hpp"
@@ -172,4 +173,151 @@ TEST(Consistency, AShiftModelIsNotEvaluatedWhereItOffersItsIncrements) {
   const int64_t per_stage = 41 * soc.input_points;
   const int64_t offered = (soc.stages - 1) - (soc.stages - 1 + 2) / 3;  // k = 0..N-2, k % 3 != 0
   EXPECT_EQ(all - some, offered * per_stage);
+}
+
+namespace {
+
+// An n-state problem (2 to 4 states) for the N-dimensional fast path: coupled dynamics with
+// next states off and on the nodes (input 0 at 0 leaves state 0 on its node), rounded costs for
+// exact ties, an infeasible region, pairs broken by NaN and by an infinite cost, optionally a
+// discrete last state (a mode) whose next value is the discrete input.
+class CoupledModel final : public dp::Model {
+ public:
+  CoupledModel(int states, bool discrete_mode) : n_(states), mode_(discrete_mode) {}
+  int num_states() const override { return n_; }
+  int num_inputs() const override { return 2; }
+  void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
+    for (int64_t i = 0; i < p.size; ++i) {
+      const double u0 = p.u[0][i], u1 = p.u[1][i];
+      const int continuous = mode_ ? n_ - 1 : n_;
+      for (int d = 0; d < continuous; ++d) {
+        const double x = p.x[d][i];
+        const double coupling = d == 0 ? 0.0 : 0.25 * (p.x[d - 1][i] - x);
+        p.x_next[d][i] = x + s.h * ((d == 0 ? u0 : 0.3 * (u0 - 0.5) + coupling) -
+                                    (d == 0 ? 0.0 : 0.1 * u1));
+      }
+      double c = u0 * u0 + 0.25 * u1 + s.w[0] * (p.x[0][i] - 0.4) * (p.x[0][i] - 0.4);
+      if (mode_) {
+        p.x_next[n_ - 1][i] = u1;
+        c += p.x[n_ - 1][i] != u1 ? 0.5 : 0.0;  // a mode change
+      }
+      p.cost[i] = std::round(8.0 * c) / 8.0;
+      if (u0 > 0.7 && p.x[0][i] > 0.75) p.feasible[i] = 0;
+      if (u0 > 0.9 && p.x[1][i] < 0.1) p.x_next[1][i] = NAN;
+      if (u0 == 0.0 && u1 == 2.0 && p.x[0][i] > 0.9) p.cost[i] = INFINITY;
+    }
+  }
+
+ private:
+  int n_;
+  bool mode_;
+};
+
+dp::Problem Coupled(int states, bool uniform, bool discrete_mode) {
+  dp::Problem p;
+  p.model = std::make_shared<CoupledModel>(states, discrete_mode);
+  std::vector<dp::Axis> axes;
+  const int nodes[] = {13, 9, 7, 5};
+  for (int d = 0; d < states; ++d) {
+    if (discrete_mode && d == states - 1) {
+      axes.push_back(dp::Axis::Discrete({0.0, 1.0, 2.0}));
+    } else if (uniform || d == 1) {
+      axes.push_back(dp::Axis::Uniform(0.0, 1.0, nodes[d]));
+    } else {
+      std::vector<double> points;
+      for (int j = 0; j < nodes[d]; ++j) {
+        const double f = static_cast<double>(j) / (nodes[d] - 1);
+        points.push_back(f * f * (3.0 - 2.0 * f));  // denser at both ends
+      }
+      axes.push_back(dp::Axis::Points(points));
+    }
+  }
+  p.grid = dp::StateGrid(axes);
+  p.inputs = dp::InputGrid({dp::Input::Continuous("u0", dp::Axis::Uniform(0.0, 1.0, 9)),
+                            dp::Input::Discrete("u1", {0.0, 1.0, 2.0})});
+  p.num_stages = 10;
+  p.h = 0.1;
+  p.exogenous = dp::ExogenousTable(10, 1);
+  for (int k = 0; k < 10; ++k) p.exogenous(k, 0) = 1.0 + 0.5 * (k % 3);
+  p.final_lower = Eigen::VectorXd::Constant(states, -INFINITY);
+  p.final_upper = Eigen::VectorXd::Constant(states, INFINITY);
+  p.final_lower(0) = 0.55;
+  p.final_upper(0) = 0.65;
+  p.state_lower = Eigen::MatrixXd::Constant(11, states, -INFINITY);
+  p.state_upper = Eigen::MatrixXd::Constant(11, states, INFINITY);
+  p.state_upper(5, 0) = 0.7;  // a per-stage bound
+  p.state_lower(3, 1) = 0.05;
+  p.initial_state = Eigen::VectorXd::Constant(states, 0.3);
+  if (discrete_mode) p.initial_state(states - 1) = 1.0;
+  return p;
+}
+
+void ExpectBitwise(const dp::Solution& a, const dp::Solution& b) {
+  ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
+  ASSERT_TRUE(a.cost_to_go && b.cost_to_go);
+  const auto& ja = a.cost_to_go->values;
+  const auto& jb = b.cost_to_go->values;
+  ASSERT_EQ(ja.size(), jb.size());
+  EXPECT_EQ(std::memcmp(ja.data(), jb.data(), ja.size() * sizeof(double)), 0);
+  ASSERT_EQ(a.level_set != nullptr, b.level_set != nullptr);
+  if (a.level_set) {
+    const auto& va = a.level_set->values;
+    const auto& vb = b.level_set->values;
+    ASSERT_EQ(va.size(), vb.size());
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0);
+  }
+  for (int k = 0; k < a.policy->num_stages(); ++k) {
+    for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
+      ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
+    }
+  }
+  EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
+  ASSERT_EQ(a.trajectory.states.size(), b.trajectory.states.size());
+  EXPECT_EQ(std::memcmp(a.trajectory.states.data(), b.trajectory.states.data(),
+                        a.trajectory.states.size() * sizeof(double)),
+            0);
+  ASSERT_EQ(a.trajectory.inputs.size(), b.trajectory.inputs.size());
+  EXPECT_EQ(std::memcmp(a.trajectory.inputs.data(), b.trajectory.inputs.data(),
+                        a.trajectory.inputs.size() * sizeof(double)),
+            0);  // NaN after the run leaves the feasible set, so not ==
+}
+
+}  // namespace
+
+TEST(Consistency, NdFastPathEqualsTheGeneralCodeBitwise) {
+  int checked = 0;
+  for (int states : {2, 3, 4}) {
+    for (bool uniform : {true, false}) {
+      for (bool mode : {false, true}) {
+        for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+          for (auto interpolation : {dp::Interpolation::kLinear, dp::Interpolation::kNearest}) {
+            for (double infeasible : {static_cast<double>(INFINITY), 40.0}) {
+              const dp::Problem p = Coupled(states, uniform, mode);
+              dp::Options fast;
+              fast.boundary = boundary;
+              fast.interpolation = interpolation;
+              fast.infeasible_cost = infeasible;
+              fast.store_cost_to_go = true;
+              fast.forward = dp::ForwardMode::kReoptimize;
+              fast.num_threads = 1;
+              dp::Options general = fast;
+              general.fast_paths = false;
+              dp::Options two = fast;
+              two.num_threads = 2;
+              two.min_pairs_per_thread = 0;
+              two.block_pairs = 100;  // several blocks per stage
+              SCOPED_TRACE(std::to_string(states) + " states" + (uniform ? " uniform" : "") +
+                           (mode ? " mode" : "") + " " + dp::ToString(boundary) + " " +
+                           dp::ToString(interpolation) + " " + std::to_string(infeasible));
+              const dp::Solution a = dp::Solve(p, fast);
+              ExpectBitwise(a, dp::Solve(p, general));
+              ExpectBitwise(a, dp::Solve(p, two));
+              checked += a.ok() ? 1 : 0;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 48);  // most variants reach the box: the comparisons are not vacuous
 }

@@ -12,6 +12,7 @@
 
 #include "detail/interpolator.hpp"
 #include "detail/line_stage.hpp"
+#include "detail/pair_rules.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
 
@@ -92,10 +93,8 @@ class Arrival {
   // The value of pair p: its stage cost plus the cost-to-go of its next state, or infeasible().
   double PairValue(const double* const* x_next, const double* cost, const uint8_t* feasible,
                    int64_t p) const {
-    if (!feasible[p] || !std::isfinite(cost[p])) return infeasible_;
-    const double j = At(x_next, p);
-    if (j >= infeasible_) return infeasible_;
-    return cost[p] + j;
+    if (!UsablePair(feasible[p], cost[p])) return infeasible_;
+    return PairTotal(cost[p], At(x_next, p), infeasible_);
   }
 
  private:

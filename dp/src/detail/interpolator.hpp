@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "detail/multilinear.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/state_grid.hpp"
 
@@ -26,9 +27,11 @@ class Interpolator {
       }
       corner_offsets_[c] = offset;
     }
+    for (int i = 0; i < dims_; ++i) discrete_.push_back(grid.axis(i).is_discrete());
     point_.resize(static_cast<std::size_t>(dims_));
     cell_.resize(static_cast<std::size_t>(dims_));
     t_.resize(static_cast<std::size_t>(dims_));
+    u_.resize(static_cast<std::size_t>(dims_));
   }
 
   void set_table(const double* table) { table_ = table; }
@@ -63,6 +66,7 @@ class Interpolator {
     int cell;
     double t;
     if (!grid_->axis(0).Locate(x, &cell, &t)) return outside_;
+    if (discrete_[0] && t != 0.0 && t != 1.0) return outside_;  // off the labels
     if (mode_ == Interpolation::kNearest) return table_[t > 0.5 ? cell + 1 : cell];
     if (t == 0.0) return table_[cell];
     if (t == 1.0) return table_[cell + 1];
@@ -73,19 +77,20 @@ class Interpolator {
     int* cell = cell_.data();
     double* t = t_.data();
     if (!Locate(x, cell, t)) return outside_;
+    for (int i = 0; i < dims_; ++i) {
+      if (discrete_[static_cast<std::size_t>(i)] && t[i] != 0.0 && t[i] != 1.0) return outside_;
+    }
     int64_t base = 0;
     if (mode_ == Interpolation::kNearest) {
       for (int i = 0; i < dims_; ++i) base += (t[i] > 0.5 ? cell[i] + 1 : cell[i]) * grid_->stride(i);
       return table_[base];
     }
-    for (int i = 0; i < dims_; ++i) base += cell[i] * grid_->stride(i);
-    double value = 0.0;
-    for (std::size_t c = 0; c < corner_offsets_.size(); ++c) {
-      double weight = 1.0;
-      for (int i = 0; i < dims_; ++i) weight *= ((c >> i) & 1u) ? t[i] : 1.0 - t[i];
-      if (weight > 0.0) value += weight * table_[base + corner_offsets_[c]];
+    double* u = u_.data();
+    for (int i = 0; i < dims_; ++i) {
+      base += cell[i] * grid_->stride(i);
+      u[i] = 1.0 - t[i];
     }
-    return value;
+    return CornerSumN(dims_, table_, base, corner_offsets_.data(), t, u);
   }
 
   const StateGrid* grid_;
@@ -94,9 +99,11 @@ class Interpolator {
   int dims_;
   const double* table_ = nullptr;
   std::vector<int64_t> corner_offsets_;
+  std::vector<uint8_t> discrete_;  // per state: Axis::is_discrete (a value off the labels is outside)
   mutable std::vector<double> point_;
   mutable std::vector<int> cell_;
   mutable std::vector<double> t_;
+  mutable std::vector<double> u_;
 };
 
 }  // namespace dpem::dp::detail

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "detail/interpolator.hpp"
+#include "detail/pair_rules.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
 
@@ -72,12 +73,12 @@ class LevelArrival {
     for (int i = 0; i < dims_; ++i) {
       const Axis& axis = problem_->grid.axis(i);
       double& xi = point_[static_cast<std::size_t>(i)];
-      outside = std::max(
-          outside, std::max(axis.lo() - xi, xi - axis.hi()) * scale_[static_cast<std::size_t>(i)]);
+      outside =
+          std::max(outside, OffGrid(xi, axis.lo(), axis.hi(), scale_[static_cast<std::size_t>(i)]));
       if (!terminal_) xi = std::clamp(xi, axis.lo(), axis.hi());
     }
     const double v = terminal_ ? Distance(k_next_, point_.data()) : interpolator_(point_.data());
-    return outside > 0.0 ? std::max(v, outside) : v;
+    return WithOffGrid(v, outside);
   }
 
   static constexpr double kInf = std::numeric_limits<double>::infinity();

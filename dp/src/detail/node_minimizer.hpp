@@ -8,6 +8,8 @@
 
 #include "detail/arrival.hpp"
 #include "detail/level_set.hpp"
+#include "detail/nd_minimizer.hpp"
+#include "detail/pair_rules.hpp"
 #include "detail/uniform_minimizer_1d.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/policy_table.hpp"
@@ -29,7 +31,8 @@ class NodeMinimizer {
       : level_set_(options.boundary == Boundary::kLevelSet),
         arrival_(problem, options, !level_set_),
         level_(problem, options),
-        uniform_(problem, options) {}
+        uniform_(problem, options),
+        nd_(problem, options) {}
 
   // Prepares for next states at stage k_next. `cost_table` is J_k_next, `level_table` V_k_next
   // (level set only), `line` the boundary lines of k_next (boundary line only).
@@ -38,6 +41,7 @@ class NodeMinimizer {
     arrival_.SetStage(k_next, cost_table, line);
     if (level_set_) level_.SetStage(k_next, level_table);
     uniform_.SetStage(k_next, cost_table, line);
+    nd_.SetStage(k_next, cost_table, level_table);
   }
 
   double infeasible() const { return arrival_.infeasible(); }
@@ -54,53 +58,68 @@ class NodeMinimizer {
   // stays finite beyond the edge of the feasible set and interpolates smoothly across it.
   NodeResult Minimize(const double* const* x_next, const double* cost, const uint8_t* feasible,
                       int64_t first, int64_t count) const {
-    NodeResult r;
     if (uniform_.active())
       return FromUniform(uniform_.Minimize(x_next[0], cost, feasible, first, count));
+    if (nd_.active()) return MinimizeNd(x_next, cost, feasible, first, count);
     if (!level_set_) {
-      double best = arrival_.infeasible();
-      int64_t best_p = first;
+      PlainMinimum m(arrival_.infeasible(), first);
       for (int64_t p = first; p < first + count; ++p) {
-        const double v = arrival_.PairValue(x_next, cost, feasible, p);
-        if (p == first || v < best) {
-          best = v;
-          best_p = p;
-        }
+        m.Take(p, first, arrival_.PairValue(x_next, cost, feasible, p));
       }
-      r.cost_to_go = best;
-      r.level = best < arrival_.infeasible() ? 0.0 : LevelArrival::kInf;
-      r.combination = best < arrival_.infeasible() ? static_cast<uint32_t>(best_p - first)
-                                                   : PolicyTable::kInfeasible;
-      return r;
+      return FromPlain(m, first);
     }
-    double best = arrival_.infeasible();
-    int64_t best_p = -1;
-    double least_level = LevelArrival::kInf;
-    double least_level_value = arrival_.infeasible();
-    int64_t least_p = -1;
+    LevelMinimum m(arrival_.infeasible(), LevelArrival::kInf);
     for (int64_t p = first; p < first + count; ++p) {
-      if (!feasible[p] || !std::isfinite(cost[p])) continue;  // broken by the model
+      if (!UsablePair(feasible[p], cost[p])) continue;  // broken by the model
       const double v = level_.At(x_next, p);
       if (!(v < LevelArrival::kInf)) continue;
       const double value = arrival_.PairValue(x_next, cost, feasible, p);
       if (!(value < arrival_.infeasible())) continue;
-      if (v < least_level) {
-        least_level = v;
-        least_level_value = value;
-        least_p = p;
-      }
-      if (v <= 0.0 && value < best) {
-        best = value;
-        best_p = p;
-      }
+      m.Take(p, v, value);
     }
-    r.level = least_level;
-    if (best_p >= 0) {
-      r.cost_to_go = best;
-      r.combination = static_cast<uint32_t>(best_p - first);
-    } else if (least_p >= 0) {
-      r.cost_to_go = least_level_value;
-      r.combination = static_cast<uint32_t>(least_p - first);
+    return FromLevel(m, first);
+  }
+
+  // Minimize on the N-dimensional kernel's pair values: the same rules over the same values.
+  NodeResult MinimizeNd(const double* const* x_next, const double* cost, const uint8_t* feasible,
+                        int64_t first, int64_t count) const {
+    nd_.Evaluate(x_next, cost, feasible, first, count);
+    const double* values = nd_.values();
+    if (!level_set_) {
+      PlainMinimum m(arrival_.infeasible(), first);
+      for (int64_t j = 0; j < count; ++j) m.Take(first + j, first, values[j]);
+      return FromPlain(m, first);
+    }
+    const double* levels = nd_.levels();
+    LevelMinimum m(arrival_.infeasible(), LevelArrival::kInf);
+    for (int64_t j = 0; j < count; ++j) {
+      if (!(levels[j] < LevelArrival::kInf)) continue;
+      if (!(values[j] < arrival_.infeasible())) continue;
+      m.Take(first + j, levels[j], values[j]);
+    }
+    return FromLevel(m, first);
+  }
+
+  // The node's result from the plain rule's minimum over pairs first .. .
+  NodeResult FromPlain(const PlainMinimum& m, int64_t first) const {
+    NodeResult r;
+    const bool ok = m.best < arrival_.infeasible();
+    r.cost_to_go = m.best;
+    r.level = ok ? 0.0 : LevelArrival::kInf;
+    r.combination = ok ? static_cast<uint32_t>(m.best_p - first) : PolicyTable::kInfeasible;
+    return r;
+  }
+
+  // The node's result from the level-set rule's minimum over pairs first .. .
+  NodeResult FromLevel(const LevelMinimum& m, int64_t first) const {
+    NodeResult r;
+    r.level = m.least_level;
+    if (m.best_p >= 0) {
+      r.cost_to_go = m.best;
+      r.combination = static_cast<uint32_t>(m.best_p - first);
+    } else if (m.least_p >= 0) {
+      r.cost_to_go = m.least_level_value;
+      r.combination = static_cast<uint32_t>(m.least_p - first);
     } else {
       r.cost_to_go = arrival_.infeasible();
     }
@@ -132,6 +151,7 @@ class NodeMinimizer {
   Arrival arrival_;
   LevelArrival level_;
   UniformMinimizer1D uniform_;  // the fast path where it applies
+  NdMinimizer nd_;              // the N-dimensional fast path where it applies
 };
 
 }  // namespace dpem::dp::detail

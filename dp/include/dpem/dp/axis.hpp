@@ -31,12 +31,20 @@ class Axis {
   static Axis Points(std::vector<double> points);
   // The single point value (a fixed state or input).
   static Axis Constant(double value) { return Uniform(value, value, 1); }
+  // The labels of a discrete state (engine on/off, previous gear, a mode): strictly increasing
+  // and finite, as Points. A discrete state's next value must always be one of its labels (within
+  // kEdgeTolerance); the solver then indexes the cost-to-go along it instead of interpolating,
+  // and a pair that sends it off its labels is infeasible. Only meaningful in a StateGrid.
+  // Throws std::invalid_argument.
+  static Axis Discrete(std::vector<double> labels);
 
   int size() const { return static_cast<int>(points_.size()); }
   double operator[](int i) const { return points_[static_cast<std::size_t>(i)]; }
   double lo() const { return points_.front(); }
   double hi() const { return points_.back(); }
   bool is_uniform() const { return uniform_; }
+  // Whether the axis holds the labels of a discrete state (Discrete).
+  bool is_discrete() const { return discrete_; }
   // Spacing of a uniform axis (0 for a single point).
   double step() const { return step_; }
   // 1 / step() of a uniform axis with two or more points (0 otherwise), as Locate uses it.
@@ -52,17 +60,22 @@ class Axis {
       *t = 0.0;
       return x == points_[0];
     }
-    if (uniform_) {
-      const double s = (x - points_[0]) * inverse_step_;
-      if (!(s >= -kEdgeTolerance && s <= last_ + kEdgeTolerance)) return false;
-      int i = static_cast<int>(s);
-      if (s < 0.0) i = 0;
-      if (i > last_ - 1) i = last_ - 1;
-      *cell = i;
-      *t = SnapFraction(s - i);
-      return true;
-    }
+    if (uniform_) return LocateUniform(x, points_[0], inverse_step_, last_, cell, t);
     return LocateSorted(x, cell, t);
+  }
+
+  // Locate on a uniform axis of last + 1 >= 2 points from lo, 1 / step = inverse_step: the one
+  // definition of the arithmetic, which the solver's kernels call with the axis' values hoisted.
+  static bool LocateUniform(double x, double lo, double inverse_step, int last, int* cell,
+                            double* t) {
+    const double s = (x - lo) * inverse_step;
+    if (!(s >= -kEdgeTolerance && s <= last + kEdgeTolerance)) return false;
+    int i = static_cast<int>(s);
+    if (s < 0.0) i = 0;
+    if (i > last - 1) i = last - 1;
+    *cell = i;
+    *t = SnapFraction(s - i);
+    return true;
   }
 
   // Index of the nearest point, or -1 when x lies outside the axis. Ties go to the lower point.
@@ -79,6 +92,7 @@ class Axis {
 
   std::vector<double> points_{0.0};
   bool uniform_ = true;
+  bool discrete_ = false;
   double step_ = 0.0;
   double inverse_step_ = 0.0;
   int last_ = 0;  // size() - 1

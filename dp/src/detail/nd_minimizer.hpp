@@ -1,0 +1,112 @@
+// The N-dimensional fast path of the node minimum (2 to 4 states, any axes, plain rule or level
+// set, before the last stage): the pair values come from the kernel of nd_kernel.hpp, the choice
+// among them from NodeMinimizer's shared rules. The last stage (terminal cost function or table,
+// the final box or the exact distance to it) stays with the general code.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "detail/nd_kernel.hpp"
+#include "dpem/dp/options.hpp"
+#include "dpem/dp/problem.hpp"
+
+namespace dpem::dp::detail {
+
+// Holds scratch space: one copy per thread.
+class NdMinimizer {
+ public:
+  NdMinimizer(const Problem& problem, const Options& options)
+      : problem_(&problem),
+        level_set_(options.boundary == Boundary::kLevelSet),
+        eligible_(options.fast_paths && problem.grid.dims() >= 2 &&
+                  problem.grid.dims() <= kMaxKernelDims && options.boundary != Boundary::kLine) {
+    if (!eligible_) return;
+    const StateGrid& grid = problem.grid;
+    stage_.dims = grid.dims();
+    stage_.infeasible = options.infeasible_cost;
+    stage_.nearest = options.interpolation == Interpolation::kNearest;
+    int continuous = 0;
+    int64_t strides[kMaxKernelDims] = {};
+    for (int i = 0; i < grid.dims(); ++i) {
+      const Axis& axis = grid.axis(i);
+      NdKernelAxis& a = stage_.axes[i];
+      a.axis = &axis;
+      a.discrete = axis.is_discrete();
+      a.uniform = !a.discrete && axis.is_uniform() && axis.size() >= 2;
+      a.lo = axis.lo();
+      a.hi = axis.hi();
+      a.last = axis.size() - 1;
+      a.stride = grid.stride(i);
+      const double span = axis.hi() - axis.lo();
+      a.scale = span > 0.0 ? 1.0 / span : 1.0;  // as LevelArrival
+      if (a.uniform) a.inverse_step = axis.inverse_step();
+      if (a.discrete && axis.size() >= 2) {
+        // Evenly spaced labels (0, 1, 2, ... gears): the node guessed by arithmetic, then checked.
+        a.even = true;
+        const double step = span / a.last;
+        for (int n = 0; n <= a.last; ++n) a.even = a.even && axis[n] == axis.lo() + n * step;
+        a.inverse_step = a.even ? 1.0 / step : 0.0;
+      }
+      if (!a.discrete) strides[continuous++] = a.stride;
+    }
+    stage_.continuous = continuous;
+    for (unsigned c = 0; c < (1u << continuous); ++c) {
+      int64_t offset = 0;
+      for (int j = 0; j < continuous; ++j) {
+        if ((c >> j) & 1u) offset += strides[j];
+      }
+      stage_.offsets[c] = offset;
+    }
+    Reserve(problem.inputs.num_combinations());  // a node's pairs: sized once per solve
+  }
+
+  // Prepares for next states at stage k_next with J = `table` and, for the level set, V =
+  // `level`. Returns whether the fast path applies to this stage.
+  bool SetStage(int k_next, const double* table, const double* level) {
+    active_ = eligible_ && k_next < problem_->num_stages;
+    if (!active_) return false;
+    stage_.table = table;
+    stage_.level = level_set_ ? level : nullptr;
+    if (!level_set_) {
+      // Arrival's hard limits (no final box before the last stage).
+      const double tol = problem_->bound_tolerance;
+      for (int i = 0; i < stage_.dims; ++i) {
+        stage_.axes[i].lower = problem_->LowerBound(k_next, i) - tol;
+        stage_.axes[i].upper = problem_->UpperBound(k_next, i) + tol;
+      }
+    }
+    return true;
+  }
+
+  bool active() const { return active_; }
+
+  // Fills values() (and levels()) for the pairs first .. first + count - 1, as
+  // NdKernelValues.
+  void Evaluate(const double* const* x_next, const double* cost, const uint8_t* feasible,
+                int64_t first, int64_t count) const {
+    Reserve(count);
+    NdKernelValues(stage_, x_next, cost, feasible, first, count, values_.data(),
+                   level_set_ ? levels_.data() : nullptr);
+  }
+  const double* values() const { return values_.data(); }
+  const double* levels() const { return levels_.data(); }
+
+ private:
+  void Reserve(int64_t count) const {
+    if (static_cast<int64_t>(values_.size()) < count) {
+      values_.resize(static_cast<std::size_t>(count));
+      levels_.resize(static_cast<std::size_t>(count));
+    }
+  }
+
+  const Problem* problem_;
+  bool level_set_;
+  bool eligible_;
+  bool active_ = false;
+  NdKernelStage stage_;
+  mutable std::vector<double> values_, levels_;
+};
+
+}  // namespace dpem::dp::detail
