@@ -23,6 +23,7 @@
 #include "dpem/models/builtin_cycles.hpp"
 #include "dpem/problems/parallel_hev.hpp"
 #include "kernel_floor.hpp"
+#include "nd_floor.hpp"
 
 namespace dp = dpem::dp;
 namespace models = dpem::models;
@@ -182,11 +183,16 @@ void FloorTable(const std::vector<std::pair<int, int>>& grids) {
 
 void StatesTable(bool quick) {
   std::printf(
-      "\n### More states: parallel HEV with the engine state and the previous gear (level "
-      "set)\n\n");
+      "\n### More states: parallel HEV with the engine state and the previous gear (discrete "
+      "states)\n\n"
+      "Backward sweep only (the forward run is not part of the comparison). floor: the bare "
+      "multi-state sweep of the same class (nd_floor.hpp: interpolation along SOC, the discrete "
+      "states indexed, J and V in one pass, the level-set choice) over the model's shifts at one "
+      "node.\n\n");
   std::printf(
-      "| problem | nodes | combinations | threads | total s | (x, u) pairs/s | tables MiB | peak "
-      "RSS MiB |\n|---|---|---|---|---|---|---|---|\n");
+      "| problem | nodes x combinations | threads | level set s | (x, u) pairs/s | none s | "
+      "level set / none | floor s | level set / floor | tables + workspace MiB |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     const char* name;
     bool engine, gear;
@@ -205,12 +211,74 @@ void StatesTable(bool quick) {
     const dp::Problem p = ParallelHev(c.nx, c.nu, params);
     for (int threads : {1, 2}) {
       dp::Options o = Plain(threads);
+      o.forward = dp::ForwardMode::kInterpolatePolicy;
       o.boundary = dp::Boundary::kLevelSet;
-      const Run r = Best([&] { return dp::Solve(p, o); });
-      std::printf("| %s | %lld | %lld | %d | %.2f | %.3g | %s | %.0f |\n", c.name,
-                  static_cast<long long>(p.grid.num_nodes()),
-                  static_cast<long long>(p.inputs.num_combinations()), r.threads, r.total(),
-                  r.pairs_per_second(), Mib(r.table_bytes).c_str(), PeakRssMiB());
+      const Run level = Best([&] { return dp::Solve(p, o); });
+      o.boundary = dp::Boundary::kNone;
+      const Run none = Best([&] { return dp::Solve(p, o); });
+      double floor = INFINITY;
+      for (int r = 0; r < g_repeat; ++r) {
+        floor = std::min(floor, dpem::bench::MultiStateFloorSeconds(p, threads));
+      }
+      std::printf("| %s | %lld x %lld | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %s |\n",
+                  c.name, static_cast<long long>(p.grid.num_nodes()),
+                  static_cast<long long>(p.inputs.num_combinations()), level.threads,
+                  level.backward, static_cast<double>(level.pairs) / level.backward,
+                  none.backward, level.backward / none.backward, floor, level.backward / floor,
+                  Mib(level.table_bytes + level.workspace_bytes).c_str());
+      std::fflush(stdout);
+    }
+  }
+}
+
+// The generic 2-state problem with a final box (nd_floor.hpp) against the naive nested loop and
+// the class floor, measured in the same run.
+void GenericTable(const std::vector<int>& node_counts, int stages) {
+  std::printf(
+      "\n### Generic 2-state problem with a final box, level set, 21 x 21 inputs, %d stages\n\n"
+      "naive: a plain nested loop (nd_floor.cpp, ~50 lines, bilinear interpolation, level-set "
+      "rule, 1 thread, no SIMD); floor: the bare 2-state sweep (interpolate J and V, add, "
+      "choose) over constant shifts.\n\n",
+      stages);
+  std::printf(
+      "| nodes | threads | dpem level set s | (x, u) pairs/s | dpem none s | level set / none | "
+      "naive s | naive / dpem | floor s | dpem / floor | J_0(x0) dpem - naive | tables + "
+      "workspace MiB | peak RSS MiB |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int nodes : node_counts) {
+    dpem::bench::GenericTwoState g;
+    g.nodes = nodes;
+    g.stages = stages;
+    const dp::Problem p = g.Make();
+    dpem::bench::NaiveResult naive;
+    naive.seconds = INFINITY;
+    for (int r = 0; r < g_repeat; ++r) {
+      const dpem::bench::NaiveResult n = dpem::bench::NaiveGenericSolve(g);
+      if (n.seconds < naive.seconds) naive = n;
+    }
+    for (int threads : {1, 2}) {
+      dp::Options o;
+      o.num_threads = threads;
+      o.boundary = dp::Boundary::kLevelSet;
+      double j0 = NAN;
+      const Run level = Best([&] {
+        dp::Solution s = dp::Solve(p, o);
+        j0 = s.cost_to_go_initial;
+        return s;
+      });
+      o.boundary = dp::Boundary::kNone;
+      const Run none = Best([&] { return dp::Solve(p, o); });
+      double floor = INFINITY;
+      for (int r = 0; r < g_repeat; ++r) {
+        floor = std::min(floor, dpem::bench::MultiStateFloorSeconds(p, threads));
+      }
+      std::printf(
+          "| %d^2 | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %.2g | %s | %.0f "
+          "|\n",
+          nodes, level.threads, level.backward, static_cast<double>(level.pairs) / level.backward,
+          none.backward, level.backward / none.backward, naive.seconds,
+          naive.seconds / level.backward, floor, level.backward / floor,
+          j0 - naive.cost_to_go_initial,
+          Mib(level.table_bytes + level.workspace_bytes).c_str(), PeakRssMiB());
       std::fflush(stdout);
     }
   }
@@ -249,7 +317,7 @@ void ScalingTable(bool quick) {
 int main(int argc, char** argv) {
   dp::PreferShortOpenMpSpinning(argv);
   bool quick = false;
-  std::string only;  // one table: grids, variants, floor, states or scaling
+  std::string only;  // one table: grids, variants, floor, states, generic or scaling
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -260,7 +328,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: dp_benchmark [--quick] [--repeat R] "
-                   "[--only grids|variants|floor|states|scaling]\n");
+                   "[--only grids|variants|floor|states|generic|scaling]\n");
       return 2;
     }
   }
@@ -279,6 +347,7 @@ int main(int argc, char** argv) {
     if (want("floor")) FloorTable({{101, 21}, {401, 101}, {1001, 201}, {2001, 401}});
   }
   if (want("states")) StatesTable(quick);
+  if (want("generic")) GenericTable(quick ? std::vector<int>{51} : std::vector<int>{51, 101}, quick ? 50 : 200);
   if (want("scaling")) ScalingTable(quick);
   return 0;
 }

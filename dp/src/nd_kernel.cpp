@@ -25,117 +25,125 @@ inline int DiscreteNode(const NdKernelAxis& a, double x) {
   return DiscreteIndex(*a.axis, x);
 }
 
-inline bool LocateContinuous(const NdKernelAxis& a, double x, int* cell, double* t) {
-  if (a.uniform) return Axis::LocateUniform(x, a.lo, a.inverse_step, a.last, cell, t);
-  return a.axis->Locate(x, cell, t);
+// One state over the block: its part of the cell's base index and, interpolated, its fraction.
+// The passes run state by state in state order, so the level set's off-grid maximum is taken in
+// the order of LevelArrival::At. Each pass has its axis' constants hoisted and, on a uniform
+// axis, no branch, so that it vectorizes.
+template <bool kNearest, bool kLevel>
+void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
+              int64_t* __restrict base, double* __restrict t, uint8_t* __restrict rejected,
+              double* __restrict outside) {
+  const double lo = a.lo, hi = a.hi, scale = a.scale, inverse_step = a.inverse_step;
+  const int last = a.last;
+  const int64_t stride = a.stride;
+  if (a.discrete) {
+    for (int64_t q = 0; q < count; ++q) {
+      double xi = x[q];
+      if constexpr (kLevel) {
+        outside[q] = std::max(outside[q], OffGrid(xi, lo, hi, scale));
+        xi = std::clamp(xi, lo, hi);
+      }
+      const int node = DiscreteNode(a, xi);
+      rejected[q] |= node < 0;
+      base[q] += (node < 0 ? 0 : node) * stride;
+    }
+    return;
+  }
+  for (int64_t q = 0; q < count; ++q) {
+    double xi = x[q];
+    if constexpr (kLevel) {
+      outside[q] = std::max(outside[q], OffGrid(xi, lo, hi, scale));
+      xi = std::clamp(xi, lo, hi);
+    }
+    int cell = 0;
+    double ti = 0.0;
+    const bool inside = a.uniform ? Axis::LocateUniform(xi, lo, inverse_step, last, &cell, &ti)
+                                  : a.axis->Locate(xi, &cell, &ti);
+    rejected[q] |= !inside;
+    if constexpr (kNearest) {
+      base[q] += (ti > 0.5 ? cell + 1 : cell) * stride;
+    } else {
+      base[q] += cell * stride;
+      t[q] = ti;
+    }
+  }
 }
 
 // C: the number of interpolated states (the corner sum over 2^C corners; with nearest, 0).
 template <int C, bool kNearest, bool kLevel>
 void Values(const NdKernelStage& st, const double* const* x, const double* cost,
-            const uint8_t* feasible, int64_t first, int64_t count, double* values,
-            double* levels) {
-  const int dims = st.dims;
+            const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& w,
+            double* values, double* levels) {
   const double infeasible = st.infeasible;
+  int64_t* base = w.base;
+  uint8_t* rejected = w.rejected;
+  double* outside = w.outside;
   for (int64_t q = 0; q < count; ++q) {
-    const int64_t p = first + q;
-    const double c = cost[p];
-    if (!UsablePair(feasible[p], c)) {
+    rejected[q] = !UsablePair(feasible[first + q], cost[first + q]);
+    base[q] = 0;
+    if constexpr (kLevel) outside[q] = -kInf;
+  }
+  if constexpr (!kLevel) {
+    // Arrival::At's hard limits of the next stage.
+    for (int i = 0; i < st.dims; ++i) {
+      const double lower = st.axes[i].lower, upper = st.axes[i].upper;
+      const double* xi = x[i] + first;
+      for (int64_t q = 0; q < count; ++q) rejected[q] |= !(xi[q] >= lower && xi[q] <= upper);
+    }
+  }
+  int j = 0;
+  for (int i = 0; i < st.dims; ++i) {
+    const NdKernelAxis& a = st.axes[i];
+    double* t = a.discrete || kNearest ? nullptr : w.t[j++];
+    AxisPass<kNearest, kLevel>(a, x[i] + first, count, base, t, rejected, outside);
+  }
+  // The corner sums: J, and V in the same cell with the same weights.
+  const double* table = st.table;
+  const double* level = st.level;
+  for (int64_t q = 0; q < count; ++q) {
+    if (rejected[q]) {  // a broken pair, off the grid, a discrete state off its labels
       values[q] = infeasible;
       if constexpr (kLevel) levels[q] = kInf;
       continue;
     }
-    // Plain: the hard limits of every state first, as Arrival::At, then the cell.
-    bool ok = true;
-    if constexpr (!kLevel) {
-      for (int i = 0; i < dims; ++i) {
-        const double xi = x[i][p];
-        if (!(xi >= st.axes[i].lower && xi <= st.axes[i].upper)) ok = false;
-      }
-      if (!ok) {
-        values[q] = infeasible;
-        continue;
-      }
-    }
-    // The cell, once for J and V. The level set measures leaving the grid and takes the
-    // projection onto it (LevelArrival::At, Arrival::ProjectedAt).
-    double outside = -kInf;
-    int64_t base = 0;
     double t[C > 0 ? C : 1], u[C > 0 ? C : 1];
-    int j = 0;
-    for (int i = 0; i < dims; ++i) {
-      const NdKernelAxis& a = st.axes[i];
-      double xi = x[i][p];
-      if constexpr (kLevel) {
-        outside = std::max(outside, OffGrid(xi, a.lo, a.hi, a.scale));
-        xi = std::clamp(xi, a.lo, a.hi);
-      }
-      if (a.discrete) {
-        const int node = DiscreteNode(a, xi);
-        if (node < 0) {
-          ok = false;
-          break;
-        }
-        base += node * a.stride;
-        continue;
-      }
-      int cell;
-      double ti;
-      if (!LocateContinuous(a, xi, &cell, &ti)) {
-        ok = false;
-        break;
-      }
-      if constexpr (kNearest) {
-        base += (ti > 0.5 ? cell + 1 : cell) * a.stride;
-      } else {
-        base += cell * a.stride;
-        if (j < C) {  // always, by the count of interpolated states
-          t[j] = ti;
-          u[j] = 1.0 - ti;
-        }
-        ++j;
-      }
+    for (int c = 0; c < C; ++c) {
+      t[c] = w.t[c][q];
+      u[c] = 1.0 - t[c];
     }
-    if (!ok) {  // off the grid or a discrete state off its nodes: the interpolators' `outside`
-      values[q] = infeasible;
-      if constexpr (kLevel) levels[q] = kInf;
-      continue;
-    }
-    if constexpr (kLevel) {
-      double jv, vv;
-      if constexpr (kNearest) {
-        jv = st.table[base];
-        vv = st.level[base];
-      } else {
-        CornerSum2<C>(st.table, st.level, base, st.offsets, t, u, &jv, &vv);
-      }
-      levels[q] = WithOffGrid(vv, outside);
-      values[q] = PairTotal(c, jv, infeasible);
+    const int64_t b = base[q];
+    double jv, vv = 0.0;
+    if constexpr (kNearest) {
+      jv = table[b];
+      if constexpr (kLevel) vv = level[b];
+    } else if constexpr (kLevel) {
+      CornerSum2<C>(table, level, b, st.offsets, t, u, &jv, &vv);
     } else {
-      const double jv = kNearest ? st.table[base] : CornerSum<C>(st.table, base, st.offsets, t, u);
-      values[q] = PairTotal(c, jv, infeasible);
+      jv = CornerSum<C>(table, b, st.offsets, t, u);
     }
+    if constexpr (kLevel) levels[q] = WithOffGrid(vv, outside[q]);
+    values[q] = PairTotal(cost[first + q], jv, infeasible);
   }
 }
 
 template <bool kNearest, bool kLevel>
 void Dispatch(const NdKernelStage& st, const double* const* x, const double* cost,
-              const uint8_t* feasible, int64_t first, int64_t count, double* values,
-              double* levels) {
+              const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& w,
+              double* values, double* levels) {
   if constexpr (kNearest) {
-    Values<0, true, kLevel>(st, x, cost, feasible, first, count, values, levels);
+    Values<0, true, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
   } else {
     switch (st.continuous) {
       case 0:
-        return Values<0, false, kLevel>(st, x, cost, feasible, first, count, values, levels);
+        return Values<0, false, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
       case 1:
-        return Values<1, false, kLevel>(st, x, cost, feasible, first, count, values, levels);
+        return Values<1, false, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
       case 2:
-        return Values<2, false, kLevel>(st, x, cost, feasible, first, count, values, levels);
+        return Values<2, false, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
       case 3:
-        return Values<3, false, kLevel>(st, x, cost, feasible, first, count, values, levels);
+        return Values<3, false, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
       default:
-        return Values<4, false, kLevel>(st, x, cost, feasible, first, count, values, levels);
+        return Values<4, false, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
     }
   }
 }
@@ -143,15 +151,21 @@ void Dispatch(const NdKernelStage& st, const double* const* x, const double* cos
 }  // namespace
 
 void NdKernelValues(const NdKernelStage& st, const double* const* x_next, const double* cost,
-                    const uint8_t* feasible, int64_t first, int64_t count, double* values,
-                    double* levels) {
+                    const uint8_t* feasible, int64_t first, int64_t count,
+                    const NdKernelScratch& scratch, double* values, double* levels) {
   const bool level = st.level != nullptr;
   if (st.nearest) {
-    if (level) return Dispatch<true, true>(st, x_next, cost, feasible, first, count, values, levels);
-    return Dispatch<true, false>(st, x_next, cost, feasible, first, count, values, levels);
+    if (level) {
+      return Dispatch<true, true>(st, x_next, cost, feasible, first, count, scratch, values,
+                                  levels);
+    }
+    return Dispatch<true, false>(st, x_next, cost, feasible, first, count, scratch, values,
+                                 levels);
   }
-  if (level) return Dispatch<false, true>(st, x_next, cost, feasible, first, count, values, levels);
-  Dispatch<false, false>(st, x_next, cost, feasible, first, count, values, levels);
+  if (level) {
+    return Dispatch<false, true>(st, x_next, cost, feasible, first, count, scratch, values, levels);
+  }
+  Dispatch<false, false>(st, x_next, cost, feasible, first, count, scratch, values, levels);
 }
 
 }  // namespace dpem::dp::detail

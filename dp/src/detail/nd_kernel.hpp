@@ -40,11 +40,21 @@ struct NdKernelStage {
   bool nearest = false;
 };
 
-// For pairs p = first .. first + count - 1: values[p - first] = what Arrival::PairValue gives
+// Per-pair buffers of a block, sized once per solve (NdMinimizer): the cell's base index, the
+// fractions of the interpolated states, whether a rule rejected the pair, the level set's
+// off-grid distance.
+struct NdKernelScratch {
+  int64_t* base = nullptr;
+  double* t[kMaxKernelDims] = {};
+  uint8_t* rejected = nullptr;
+  double* outside = nullptr;
+};
+
+// For pairs p = first .. first + count - 1 (count at most the scratch's size): values[p - first] = what Arrival::PairValue gives
 // (plain rule) and, with the level set, levels[p - first] = what LevelArrival::At gives, or +inf
 // where NodeMinimizer skips the pair before asking (a pair the model broke).
 void NdKernelValues(const NdKernelStage& stage, const double* const* x_next, const double* cost,
-                    const uint8_t* feasible, int64_t first, int64_t count, double* values,
-                    double* levels);
+                    const uint8_t* feasible, int64_t first, int64_t count,
+                    const NdKernelScratch& scratch, double* values, double* levels);
 
 }  // namespace dpem::dp::detail

@@ -87,7 +87,12 @@ class NdMinimizer {
   void Evaluate(const double* const* x_next, const double* cost, const uint8_t* feasible,
                 int64_t first, int64_t count) const {
     Reserve(count);
-    NdKernelValues(stage_, x_next, cost, feasible, first, count, values_.data(),
+    NdKernelScratch scratch;
+    scratch.base = base_.data();
+    for (int i = 0; i < kMaxKernelDims; ++i) scratch.t[i] = t_.data() + i * capacity_;
+    scratch.rejected = rejected_.data();
+    scratch.outside = outside_.data();
+    NdKernelValues(stage_, x_next, cost, feasible, first, count, scratch, values_.data(),
                    level_set_ ? levels_.data() : nullptr);
   }
   const double* values() const { return values_.data(); }
@@ -95,10 +100,15 @@ class NdMinimizer {
 
  private:
   void Reserve(int64_t count) const {
-    if (static_cast<int64_t>(values_.size()) < count) {
-      values_.resize(static_cast<std::size_t>(count));
-      levels_.resize(static_cast<std::size_t>(count));
-    }
+    if (capacity_ >= count) return;
+    capacity_ = count;
+    const auto n = static_cast<std::size_t>(count);
+    values_.resize(n);
+    levels_.resize(n);
+    base_.resize(n);
+    t_.resize(n * kMaxKernelDims);
+    rejected_.resize(n);
+    outside_.resize(n);
   }
 
   const Problem* problem_;
@@ -106,7 +116,13 @@ class NdMinimizer {
   bool eligible_;
   bool active_ = false;
   NdKernelStage stage_;
+  mutable int64_t capacity_ = 0;
   mutable std::vector<double> values_, levels_;
+  // The kernel's per-pair buffers (NdKernelScratch).
+  mutable std::vector<int64_t> base_;
+  mutable std::vector<double> t_;
+  mutable std::vector<uint8_t> rejected_;
+  mutable std::vector<double> outside_;
 };
 
 }  // namespace dpem::dp::detail

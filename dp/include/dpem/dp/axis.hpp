@@ -18,9 +18,8 @@ class Axis {
   static constexpr double kEdgeTolerance = 1e-9;
 
   static double SnapFraction(double t) {
-    if (t < kEdgeTolerance) return 0.0;
-    if (t > 1.0 - kEdgeTolerance) return 1.0;
-    return t;
+    const double low = t < kEdgeTolerance ? 0.0 : t;
+    return t > 1.0 - kEdgeTolerance ? 1.0 : low;
   }
 
   Axis() = default;
@@ -66,16 +65,19 @@ class Axis {
 
   // Locate on a uniform axis of last + 1 >= 2 points from lo, 1 / step = inverse_step: the one
   // definition of the arithmetic, which the solver's kernels call with the axis' values hoisted.
+  // Written without branches so that loops over many points vectorize; outside the axis it
+  // returns false with cell 0.
   static bool LocateUniform(double x, double lo, double inverse_step, int last, int* cell,
                             double* t) {
     const double s = (x - lo) * inverse_step;
-    if (!(s >= -kEdgeTolerance && s <= last + kEdgeTolerance)) return false;
-    int i = static_cast<int>(s);
-    if (s < 0.0) i = 0;
-    if (i > last - 1) i = last - 1;
+    const bool inside = s >= -kEdgeTolerance && s <= last + kEdgeTolerance;
+    const double s_inside = inside ? s : 0.0;  // NaN and far points convert safely
+    int i = static_cast<int>(s_inside);
+    i = s_inside < 0.0 ? 0 : i;
+    i = i > last - 1 ? last - 1 : i;
     *cell = i;
-    *t = SnapFraction(s - i);
-    return true;
+    *t = SnapFraction(s_inside - i);
+    return inside;
   }
 
   // Index of the nearest point, or -1 when x lies outside the axis. Ties go to the lower point.

@@ -1,0 +1,311 @@
+#include "nd_floor.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "dpem/dp/model.hpp"
+
+namespace dpem::bench {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The constant-shift stand-in of the problem's model: the model evaluated at one node of the
+// stage with the largest wheel torque (exogenous column 3 of the HEV problems; the middle stage
+// otherwise).
+struct Shifts {
+  int64_t nu = 0;
+  std::vector<std::vector<double>> next;  // per state: the shift (continuous) or the label
+  std::vector<double> cost;
+};
+
+Shifts ModelShifts(const dp::Problem& problem) {
+  const dp::Model& model = *problem.model;
+  const int dims = problem.grid.dims();
+  const int64_t nu = problem.inputs.num_combinations();
+  int k = problem.num_stages / 2;
+  if (problem.exogenous.cols() > 3) {
+    double most = -kInf;
+    for (int s = 0; s < problem.num_stages; ++s) {
+      if (problem.exogenous(s, 3) > most) {
+        most = problem.exogenous(s, 3);
+        k = s;
+      }
+    }
+  }
+  const dp::Stage stage = problem.StageAt(k);
+  const auto n = static_cast<std::size_t>(nu);
+  std::vector<std::vector<double>> u(static_cast<std::size_t>(problem.inputs.dims()),
+                                     std::vector<double>(n));
+  std::vector<double> values(u.size());
+  for (int64_t c = 0; c < nu; ++c) {
+    problem.inputs.CombinationValues(c, values.data());
+    for (std::size_t j = 0; j < u.size(); ++j) u[j][static_cast<std::size_t>(c)] = values[j];
+  }
+  std::vector<const double*> u_ptrs;
+  for (auto& v : u) u_ptrs.push_back(v.data());
+  const dp::InputSet inputs{nu, u_ptrs.data()};
+  std::vector<double> stage_values(static_cast<std::size_t>(model.num_stage_values()) * n);
+  model.PrepareStage(stage, inputs, stage_values.data());
+  std::vector<double> node(static_cast<std::size_t>(dims));
+  problem.grid.NodeValues(problem.grid.num_nodes() / 2, node.data());
+  std::vector<std::vector<double>> x(static_cast<std::size_t>(dims), std::vector<double>(n));
+  std::vector<std::vector<double>> x_next = x;
+  for (int i = 0; i < dims; ++i) std::fill(x[i].begin(), x[i].end(), node[i]);
+  std::vector<int32_t> index(n);
+  for (int64_t c = 0; c < nu; ++c) index[static_cast<std::size_t>(c)] = static_cast<int32_t>(c);
+  std::vector<const double*> x_ptrs;
+  std::vector<double*> x_next_ptrs;
+  for (int i = 0; i < dims; ++i) {
+    x_ptrs.push_back(x[i].data());
+    x_next_ptrs.push_back(x_next[i].data());
+  }
+  Shifts s;
+  s.nu = nu;
+  s.cost.resize(n);
+  std::vector<uint8_t> feasible(n, 1);
+  dp::PairSet set;
+  set.size = nu;
+  set.num_set_states = 1;
+  set.num_set_inputs = nu;
+  set.x = x_ptrs.data();
+  set.u = u_ptrs.data();
+  set.input_index = index.data();
+  set.stage_values = stage_values.data();
+  set.stage_values_stride = nu;
+  set.x_next = x_next_ptrs.data();
+  set.cost = s.cost.data();
+  set.feasible = feasible.data();
+  model.Evaluate(stage, set);
+  for (int i = 0; i < dims; ++i) {
+    std::vector<double> next(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      const double y = x_next[i][c];
+      next[c] = problem.grid.axis(i).is_discrete() ? y : y - node[i];
+      if (!std::isfinite(next[c])) next[c] = 0.0;
+    }
+    s.next.push_back(std::move(next));
+  }
+  for (double& c : s.cost) c = std::isfinite(c) ? c : 1.0;
+  return s;
+}
+
+struct FloorAxis {
+  double lo, inverse_step;
+  int last;
+  int64_t stride;
+};
+
+// One stage of the floor over nodes [0, nodes): C continuous (uniform) states, the discrete ones
+// folded into a per-input offset.
+template <int C>
+void FloorStage(const FloorAxis* axes, const double* const* node_values, int64_t nodes,
+                const double* const* shift, const int64_t* label_offset, const double* cost,
+                int64_t nu, const double* j_next, const double* v_next, double* j_out,
+                double* v_out, uint32_t* policy, int threads) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t n = 0; n < nodes; ++n) {
+    double x[C];
+    for (int i = 0; i < C; ++i) x[i] = node_values[i][n];
+    double best = kInf, least_v = kInf, least_value = kInf;
+    int64_t best_u = -1, least_u = -1;
+    for (int64_t u = 0; u < nu; ++u) {
+      int64_t base = label_offset[u];
+      double t[C];
+      for (int i = 0; i < C; ++i) {
+        const FloorAxis& a = axes[i];
+        double s = (x[i] + shift[i][u] - a.lo) * a.inverse_step;
+        s = std::clamp(s, 0.0, static_cast<double>(a.last));
+        const int cell = std::min(static_cast<int>(s), a.last - 1);
+        t[i] = s - cell;
+        base += cell * a.stride;
+      }
+      double j = 0.0, v = 0.0;
+      for (int c = 0; c < (1 << C); ++c) {
+        double w = 1.0;
+        int64_t offset = 0;
+        for (int i = 0; i < C; ++i) {
+          const bool up = (c >> i) & 1;
+          w *= up ? t[i] : 1.0 - t[i];
+          offset += up ? axes[i].stride : 0;
+        }
+        j += w * j_next[base + offset];
+        v += w * v_next[base + offset];
+      }
+      const double value = cost[u] + j;
+      if (v <= 0.0 && value < best) {
+        best = value;
+        best_u = u;
+      }
+      if (v < least_v) {
+        least_v = v;
+        least_value = value;
+        least_u = u;
+      }
+    }
+    j_out[n] = best_u >= 0 ? best : least_value;
+    v_out[n] = least_v;
+    policy[n] = static_cast<uint32_t>(best_u >= 0 ? best_u : least_u);
+  }
+}
+
+}  // namespace
+
+double MultiStateFloorSeconds(const dp::Problem& problem, int threads) {
+  const Shifts s = ModelShifts(problem);
+  const dp::StateGrid& grid = problem.grid;
+  const int64_t nodes = grid.num_nodes();
+  std::vector<FloorAxis> axes;
+  std::vector<const double*> shift;
+  std::vector<std::vector<double>> node_values;
+  std::vector<int64_t> label_offset(static_cast<std::size_t>(s.nu), 0);
+  for (int i = 0; i < grid.dims(); ++i) {
+    const dp::Axis& a = grid.axis(i);
+    if (a.is_discrete()) {
+      for (int64_t u = 0; u < s.nu; ++u) {
+        const int node = std::max(0, a.Nearest(s.next[i][static_cast<std::size_t>(u)]));
+        label_offset[static_cast<std::size_t>(u)] += node * grid.stride(i);
+      }
+      continue;
+    }
+    const double step = (a.hi() - a.lo()) / (a.size() - 1);
+    axes.push_back({a.lo(), 1.0 / step, a.size() - 1, grid.stride(i)});
+    shift.push_back(s.next[i].data());
+    std::vector<double> values(static_cast<std::size_t>(nodes));
+    for (int64_t n = 0; n < nodes; ++n) values[static_cast<std::size_t>(n)] = a[grid.Index(n, i)];
+    node_values.push_back(std::move(values));
+  }
+  std::vector<const double*> node_ptrs;
+  for (auto& v : node_values) node_ptrs.push_back(v.data());
+  const auto sn = static_cast<std::size_t>(nodes);
+  std::vector<double> j[2] = {std::vector<double>(sn, 0.0), std::vector<double>(sn, 0.0)};
+  std::vector<double> v[2] = {std::vector<double>(sn, -1.0), std::vector<double>(sn, -1.0)};
+  std::vector<uint32_t> policy(sn * static_cast<std::size_t>(problem.num_stages));
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = problem.num_stages - 1; k >= 0; --k) {
+    const int in = k & 1, out = in ^ 1;
+    uint32_t* p = policy.data() + static_cast<std::size_t>(k) * sn;
+    if (axes.size() == 1) {
+      FloorStage<1>(axes.data(), node_ptrs.data(), nodes, shift.data(), label_offset.data(),
+                    s.cost.data(), s.nu, j[in].data(), v[in].data(), j[out].data(), v[out].data(),
+                    p, threads);
+    } else {
+      FloorStage<2>(axes.data(), node_ptrs.data(), nodes, shift.data(), label_offset.data(),
+                    s.cost.data(), s.nu, j[in].data(), v[in].data(), j[out].data(), v[out].data(),
+                    p, threads);
+    }
+  }
+  return Seconds(start);
+}
+
+namespace {
+
+class GenericModel final : public dp::Model {
+ public:
+  int num_states() const override { return 2; }
+  int num_inputs() const override { return 2; }
+  void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
+    const double h = s.h;
+    const double* __restrict x0 = p.x[0];
+    const double* __restrict x1 = p.x[1];
+    const double* __restrict u0 = p.u[0];
+    const double* __restrict u1 = p.u[1];
+    double* __restrict y0 = p.x_next[0];
+    double* __restrict y1 = p.x_next[1];
+    double* __restrict c = p.cost;
+    for (int64_t i = 0; i < p.size; ++i) {
+      y0[i] = x0[i] + h * (0.5 * x1[i] + 0.5 * u0[i]);
+      y1[i] = x1[i] + h * (u1[i] - 0.4 * x1[i] * x0[i]);
+      const double d = x0[i] - 0.3;
+      c[i] = h * (u0[i] * u0[i] + u1[i] * u1[i] + d * d);
+    }
+  }
+};
+
+constexpr double kBoxLo[2] = {0.70, 0.20}, kBoxHi[2] = {0.72, 0.25};
+
+}  // namespace
+
+dp::Problem GenericTwoState::Make() const {
+  dp::Problem p;
+  p.model = std::make_shared<GenericModel>();
+  p.grid = dp::StateGrid({dp::Axis::Uniform(0.0, 1.0, nodes), dp::Axis::Uniform(0.0, 1.0, nodes)},
+                         {"x0", "x1"});
+  p.inputs = dp::InputGrid({dp::Input::Continuous("u0", dp::Axis::Uniform(-1.0, 1.0, input_points)),
+                            dp::Input::Continuous("u1", dp::Axis::Uniform(-1.0, 1.0, input_points))});
+  p.num_stages = stages;
+  p.h = h;
+  p.final_lower = Eigen::Vector2d(kBoxLo[0], kBoxLo[1]);
+  p.final_upper = Eigen::Vector2d(kBoxHi[0], kBoxHi[1]);
+  p.initial_state = Eigen::Vector2d(0.2, 0.5);
+  return p;
+}
+
+NaiveResult NaiveGenericSolve(const GenericTwoState& g) {
+  // The whole solver: tables, the sweep, the level-set rule, a look-up of J_0.
+  const int n = g.nodes, m = g.input_points;
+  const double dx = 1.0 / (n - 1), du = 2.0 / (m - 1), tol = 1e-9;
+  std::vector<double> J(static_cast<std::size_t>(n * n), 0.0), V(J.size()), Jn(J.size()),
+      Vn(J.size());
+  auto box_distance = [&](double a, double b) {
+    return std::max({kBoxLo[0] - tol - a, a - kBoxHi[0] - tol, kBoxLo[1] - tol - b,
+                     b - kBoxHi[1] - tol});
+  };
+  auto bilinear = [&](const std::vector<double>& T, double a, double b) {
+    const double sa = std::clamp(a, 0.0, 1.0) / dx, sb = std::clamp(b, 0.0, 1.0) / dx;
+    const int ia = std::min(static_cast<int>(sa), n - 2), ib = std::min(static_cast<int>(sb), n - 2);
+    const double ta = sa - ia, tb = sb - ib;
+    const double* r0 = &T[static_cast<std::size_t>(ib * n + ia)];
+    const double* r1 = r0 + n;
+    return (1 - tb) * ((1 - ta) * r0[0] + ta * r0[1]) + tb * ((1 - ta) * r1[0] + ta * r1[1]);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = g.stages - 1; k >= 0; --k) {
+    const bool last = k == g.stages - 1;
+    for (int i1 = 0; i1 < n; ++i1) {
+      for (int i0 = 0; i0 < n; ++i0) {
+        const double x0 = i0 * dx, x1 = i1 * dx;
+        double best = kInf, least_v = kInf, least_value = kInf;
+        for (int a = 0; a < m; ++a) {
+          for (int b = 0; b < m; ++b) {
+            const double u0 = -1.0 + b * du, u1 = -1.0 + a * du;
+            const double y0 = x0 + g.h * (0.5 * x1 + 0.5 * u0);
+            const double y1 = x1 + g.h * (u1 - 0.4 * x1 * x0);
+            const double d = x0 - 0.3;
+            const double c = g.h * (u0 * u0 + u1 * u1 + d * d);
+            const double off = std::max({-y0, y0 - 1.0, -y1, y1 - 1.0});
+            double v = last ? box_distance(y0, y1) : bilinear(V, y0, y1);
+            if (off > 0.0) v = std::max(v, off);
+            const double value = c + (last ? 0.0 : bilinear(J, y0, y1));
+            if (v <= 0.0 && value < best) best = value;
+            if (v < least_v) {
+              least_v = v;
+              least_value = value;
+            }
+          }
+        }
+        const auto node = static_cast<std::size_t>(i1 * n + i0);
+        Jn[node] = best < kInf ? best : least_value;
+        Vn[node] = least_v;
+      }
+    }
+    J.swap(Jn);
+    V.swap(Vn);
+  }
+  NaiveResult r;
+  r.seconds = Seconds(start);
+  r.cost_to_go_initial = bilinear(J, 0.2, 0.5);
+  return r;
+}
+
+}  // namespace dpem::bench
