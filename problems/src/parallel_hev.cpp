@@ -68,13 +68,15 @@ dp::Problem Assemble(const ParallelHevParams& p, const models::Gearbox& gearbox,
   std::vector<dp::Axis> axes = {dp::Axis::Uniform(p.soc.min, p.soc.max, state_points)};
   std::vector<std::string> names = {"soc"};
   if (p.engine_state) {
-    axes.push_back(dp::Axis::Points({0.0, 1.0}));
+    // Labels: the next value is always the engine flag of the input (DiscreteStates), so the
+    // solver indexes the cost-to-go along it.
+    axes.push_back(dp::Axis::Discrete({0.0, 1.0}));
     names.push_back("engine_was_on");
   }
   if (p.gear_state) {
     std::vector<double> gears;
     for (int g = 0; g <= gearbox.num_gears(); ++g) gears.push_back(g);  // 0: neutral, at rest
-    axes.push_back(dp::Axis::Points(gears));
+    axes.push_back(dp::Axis::Discrete(gears));  // the gear engaged, a label
     names.push_back("previous_gear");
   }
   problem.grid = dp::StateGrid(axes, names);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "dpem/dp.hpp"
 #include "dpem/models/builtin_cycles.hpp"
@@ -178,4 +179,45 @@ TEST(ParallelHev, ThePreviousGearStateChargesEachShift) {
   pr::ParallelHevParams wrong;
   wrong.gear_state = true;  // without the DP choosing the gear
   EXPECT_THROW(pr::ParallelHevProblem(wrong).Build(models::BuiltinCycle("ece15"), {}), pr::ConfigError);
+}
+
+TEST(ParallelHev, DiscreteEngineAndGearStatesGiveTheResultsOfInterpolatedOnes) {
+  // The engine flag and the previous gear are declared discrete: the solver indexes them instead
+  // of interpolating. Their next values are labels, so the results are bitwise those of the same
+  // grid with ordinary (interpolated) axes.
+  pr::ParallelHevParams params;
+  params.engine_state = true;
+  params.gear_state = true;
+  params.gearbox.choice = "dp";
+  params.start_fuel = 1e-3;
+  const dp::Problem discrete =
+      pr::ParallelHevProblem(params).Build(models::BuiltinCycle("ece15"), {31, 7});
+  ASSERT_TRUE(discrete.grid.axis(1).is_discrete());
+  ASSERT_TRUE(discrete.grid.axis(2).is_discrete());
+  dp::Problem interpolated = discrete;
+  std::vector<dp::Axis> axes;
+  for (int i = 0; i < discrete.grid.dims(); ++i) {
+    const dp::Axis& a = discrete.grid.axis(i);
+    axes.push_back(a.is_discrete() ? dp::Axis::Points({a.points().begin(), a.points().end()}) : a);
+  }
+  interpolated.grid = dp::StateGrid(axes, discrete.grid.names());
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    dp::Options o;
+    o.boundary = boundary;
+    o.store_cost_to_go = true;
+    const dp::Solution a = dp::Solve(discrete, o);
+    const dp::Solution b = dp::Solve(interpolated, o);
+    ASSERT_TRUE(a.ok()) << a.message;
+    ASSERT_TRUE(b.ok()) << b.message;
+    const auto& ja = a.cost_to_go->values;
+    const auto& jb = b.cost_to_go->values;
+    ASSERT_EQ(ja.size(), jb.size());
+    EXPECT_EQ(std::memcmp(ja.data(), jb.data(), ja.size() * sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
+    for (int k = 0; k < a.policy->num_stages(); ++k) {
+      for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
+        ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
+      }
+    }
+  }
 }
