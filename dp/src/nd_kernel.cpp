@@ -14,12 +14,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The node of a discrete state: an exact node is found by one comparison (the common case: the
 // model sends a label); anything else goes through the shared rule.
-inline int DiscreteNode(const NdKernelAxis& a, double x) {
+inline int DiscreteNode(const NdKernelAxis& a, const double* labels, double x) {
   if (a.even) {
     const double s = (x - a.lo) * a.inverse_step + 0.5;
     if (s >= 0.0 && s < a.last + 1.0) {
       const int i = static_cast<int>(s);
-      if ((*a.axis)[i] == x) return i;
+      if (labels[i] == x) return i;
     }
   }
   return DiscreteIndex(*a.axis, x);
@@ -37,35 +37,46 @@ void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
   const int last = a.last;
   const int64_t stride = a.stride;
   if (a.discrete) {
+    const double* labels = a.axis->points().data();
     for (int64_t q = 0; q < count; ++q) {
       double xi = x[q];
       if constexpr (kLevel) {
         outside[q] = std::max(outside[q], OffGrid(xi, lo, hi, scale));
         xi = std::clamp(xi, lo, hi);
       }
-      const int node = DiscreteNode(a, xi);
+      const int node = DiscreteNode(a, labels, xi);
       rejected[q] |= node < 0;
       base[q] += (node < 0 ? 0 : node) * stride;
     }
     return;
   }
-  for (int64_t q = 0; q < count; ++q) {
-    double xi = x[q];
-    if constexpr (kLevel) {
-      outside[q] = std::max(outside[q], OffGrid(xi, lo, hi, scale));
-      xi = std::clamp(xi, lo, hi);
+  // The two ways of locating, each in a loop of its own.
+  auto pass = [&](auto locate) {
+    for (int64_t q = 0; q < count; ++q) {
+      double xi = x[q];
+      if constexpr (kLevel) {
+        outside[q] = std::max(outside[q], OffGrid(xi, lo, hi, scale));
+        xi = std::clamp(xi, lo, hi);
+      }
+      int cell = 0;
+      double ti = 0.0;
+      const bool inside = locate(xi, &cell, &ti);
+      rejected[q] |= !inside;
+      if constexpr (kNearest) {
+        base[q] += (ti > 0.5 ? cell + 1 : cell) * stride;
+      } else {
+        base[q] += cell * stride;
+        t[q] = ti;
+      }
     }
-    int cell = 0;
-    double ti = 0.0;
-    const bool inside = a.uniform ? Axis::LocateUniform(xi, lo, inverse_step, last, &cell, &ti)
-                                  : a.axis->Locate(xi, &cell, &ti);
-    rejected[q] |= !inside;
-    if constexpr (kNearest) {
-      base[q] += (ti > 0.5 ? cell + 1 : cell) * stride;
-    } else {
-      base[q] += cell * stride;
-      t[q] = ti;
-    }
+  };
+  if (a.uniform) {
+    pass([&](double xi, int* cell, double* ti) {
+      return Axis::LocateUniform(xi, lo, inverse_step, last, cell, ti);
+    });
+  } else {
+    const Axis& axis = *a.axis;
+    pass([&](double xi, int* cell, double* ti) { return axis.Locate(xi, cell, ti); });
   }
 }
 
