@@ -1,5 +1,8 @@
 #include "detail/nd_kernel.hpp"
 
+// The kernels pass vectors only between inlined functions; the ABI note does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include <algorithm>
 #include <limits>
 
@@ -29,8 +32,10 @@ inline int DiscreteNode(const NdKernelAxis& a, const double* labels, double x) {
 // The passes run state by state in state order, so the level set's off-grid maximum is taken in
 // the order of LevelArrival::At. Each pass has its axis' constants hoisted and, on a uniform
 // axis, no branch, so that it vectorizes.
+#define DPEM_INLINE inline __attribute__((always_inline))
+
 template <bool kNearest, bool kLevel>
-void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
+DPEM_INLINE void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
               int64_t* __restrict base, double* __restrict t, uint8_t* __restrict rejected,
               double* __restrict outside) {
   const double lo = a.lo, hi = a.hi, scale = a.scale, inverse_step = a.inverse_step;
@@ -82,7 +87,7 @@ void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
 
 // C: the number of interpolated states (the corner sum over 2^C corners; with nearest, 0).
 template <int C, bool kNearest, bool kLevel>
-void Values(const NdKernelStage& st, const double* const* x, const double* cost,
+DPEM_INLINE void Values(const NdKernelStage& st, const double* const* x, const double* cost,
             const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& w,
             double* values, double* levels) {
   const double infeasible = st.infeasible;
@@ -138,7 +143,7 @@ void Values(const NdKernelStage& st, const double* const* x, const double* cost,
 }
 
 template <bool kNearest, bool kLevel>
-void Dispatch(const NdKernelStage& st, const double* const* x, const double* cost,
+DPEM_INLINE void Dispatch(const NdKernelStage& st, const double* const* x, const double* cost,
               const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& w,
               double* values, double* levels) {
   if constexpr (kNearest) {
@@ -161,9 +166,13 @@ void Dispatch(const NdKernelStage& st, const double* const* x, const double* cos
 
 }  // namespace
 
-void NdKernelValues(const NdKernelStage& st, const double* const* x_next, const double* cost,
-                    const uint8_t* feasible, int64_t first, int64_t count,
-                    const NdKernelScratch& scratch, double* values, double* levels) {
+// Compiled twice, for AVX2 and for the baseline, chosen at load time (as the 1-state kernel):
+// wider vectors for the axis passes. Without contraction (-ffp-contract=off) both clones round
+// every operation alike, so results do not depend on the clone.
+__attribute__((target_clones("avx2", "default"))) void NdKernelValues(
+    const NdKernelStage& st, const double* const* x_next, const double* cost,
+    const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& scratch,
+    double* values, double* levels) {
   const bool level = st.level != nullptr;
   if (st.nearest) {
     if (level) {
