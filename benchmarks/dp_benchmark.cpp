@@ -39,7 +39,29 @@ double PeakRssMiB() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
+// CPU seconds of the whole process (all threads). On a shared machine the wall time of a
+// one-thread run depends on the other load; its CPU time much less.
+double CpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// The least CPU seconds of `repeat` calls of f.
+template <class F>
+double LeastCpu(int repeat, F f) {
+  double best = INFINITY;
+  for (int r = 0; r < repeat; ++r) {
+    const double start = CpuSeconds();
+    f();
+    best = std::min(best, CpuSeconds() - start);
+  }
+  return best;
+}
+
 struct Run {
+  double cpu = INFINITY;  // the least CPU seconds of a solve (all threads)
   double backward = 0.0, forward = 0.0;
   int64_t pairs = 0;
   int64_t table_bytes = 0, workspace_bytes = 0;
@@ -52,18 +74,21 @@ struct Run {
 Run Best(const std::function<dp::Solution()>& solve) {
   Run best;
   best.backward = INFINITY;
+  double least_cpu = INFINITY;
   for (int r = 0; r < g_repeat; ++r) {
+    const double cpu_start = CpuSeconds();
     const dp::Solution s = solve();
+    least_cpu = std::min(least_cpu, CpuSeconds() - cpu_start);
     if (!s.ok()) {
       std::fprintf(stderr, "(a run ended %s: %s)\n", dp::ToString(s.status), s.message.c_str());
     }
     const dp::Statistics& st = s.statistics;
     if (st.total_seconds() < best.total()) {
-      best = {st.backward_seconds, st.forward_seconds, st.pairs_evaluated,
-              st.table_bytes,      st.workspace_bytes, s.cost,
-              st.num_threads};
+      best = {INFINITY,       st.backward_seconds, st.forward_seconds, st.pairs_evaluated,
+              st.table_bytes, st.workspace_bytes,  s.cost,             st.num_threads};
     }
   }
+  best.cpu = least_cpu;
   return best;
 }
 
@@ -191,8 +216,8 @@ void StatesTable(bool quick) {
       "node.\n\n");
   std::printf(
       "| problem | nodes x combinations | threads | level set s | (x, u) pairs/s | none s | "
-      "level set / none | floor s | level set / floor | tables + workspace MiB |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n");
+      "level set / none | floor s | level set / floor | CPU s: level set, none, floor | tables "
+      "+ workspace MiB |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     const char* name;
     bool engine, gear;
@@ -217,15 +242,17 @@ void StatesTable(bool quick) {
       o.boundary = dp::Boundary::kNone;
       const Run none = Best([&] { return dp::Solve(p, o); });
       double floor = INFINITY;
-      for (int r = 0; r < g_repeat; ++r) {
+      const double floor_cpu = LeastCpu(g_repeat, [&] {
         floor = std::min(floor, dpem::bench::MultiStateFloorSeconds(p, threads));
-      }
-      std::printf("| %s | %lld x %lld | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %s |\n",
-                  c.name, static_cast<long long>(p.grid.num_nodes()),
-                  static_cast<long long>(p.inputs.num_combinations()), level.threads,
-                  level.backward, static_cast<double>(level.pairs) / level.backward,
-                  none.backward, level.backward / none.backward, floor, level.backward / floor,
-                  Mib(level.table_bytes + level.workspace_bytes).c_str());
+      });
+      std::printf(
+          "| %s | %lld x %lld | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %.2f, %.2f, %.2f | "
+          "%s |\n",
+          c.name, static_cast<long long>(p.grid.num_nodes()),
+          static_cast<long long>(p.inputs.num_combinations()), level.threads, level.backward,
+          static_cast<double>(level.pairs) / level.backward, none.backward,
+          level.backward / none.backward, floor, level.backward / floor, level.cpu, none.cpu,
+          floor_cpu, Mib(level.table_bytes + level.workspace_bytes).c_str());
       std::fflush(stdout);
     }
   }
@@ -243,7 +270,8 @@ void GenericTable(const std::vector<int>& node_counts, int stages) {
   std::printf(
       "| nodes | threads | dpem level set s | (x, u) pairs/s | dpem none s | level set / none | "
       "naive s | naive / dpem | floor s | dpem / floor | J_0(x0) dpem - naive | tables + "
-      "workspace MiB | peak RSS MiB |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "workspace MiB | peak RSS MiB | CPU s: dpem level set, naive, floor |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int nodes : node_counts) {
     dpem::bench::GenericTwoState g;
     g.nodes = nodes;
@@ -251,10 +279,10 @@ void GenericTable(const std::vector<int>& node_counts, int stages) {
     const dp::Problem p = g.Make();
     dpem::bench::NaiveResult naive;
     naive.seconds = INFINITY;
-    for (int r = 0; r < g_repeat; ++r) {
+    const double naive_cpu = LeastCpu(g_repeat, [&] {
       const dpem::bench::NaiveResult n = dpem::bench::NaiveGenericSolve(g);
       if (n.seconds < naive.seconds) naive = n;
-    }
+    });
     for (int threads : {1, 2}) {
       dp::Options o;
       o.num_threads = threads;
@@ -268,17 +296,18 @@ void GenericTable(const std::vector<int>& node_counts, int stages) {
       o.boundary = dp::Boundary::kNone;
       const Run none = Best([&] { return dp::Solve(p, o); });
       double floor = INFINITY;
-      for (int r = 0; r < g_repeat; ++r) {
+      const double floor_cpu = LeastCpu(g_repeat, [&] {
         floor = std::min(floor, dpem::bench::MultiStateFloorSeconds(p, threads));
-      }
+      });
       std::printf(
           "| %d^2 | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %.2g | %s | %.0f "
-          "|\n",
+          "| %.2f, %.2f, %.2f |\n",
           nodes, level.threads, level.backward, static_cast<double>(level.pairs) / level.backward,
           none.backward, level.backward / none.backward, naive.seconds,
           naive.seconds / level.backward, floor, level.backward / floor,
           j0 - naive.cost_to_go_initial,
-          Mib(level.table_bytes + level.workspace_bytes).c_str(), PeakRssMiB());
+          Mib(level.table_bytes + level.workspace_bytes).c_str(), PeakRssMiB(), level.cpu,
+          naive_cpu, floor_cpu);
       std::fflush(stdout);
     }
   }
