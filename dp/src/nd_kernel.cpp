@@ -37,12 +37,42 @@ inline int DiscreteNode(const NdKernelAxis& a, const double* labels, double x) {
 template <bool kNearest, bool kLevel>
 DPEM_INLINE void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
               int64_t* __restrict base, double* __restrict t, uint8_t* __restrict rejected,
-              double* __restrict outside) {
+              double* __restrict outside, uint8_t* __restrict miss) {
   const double lo = a.lo, hi = a.hi, scale = a.scale, inverse_step = a.inverse_step;
   const int last = a.last;
   const int64_t stride = a.stride;
   if (a.discrete) {
     const double* labels = a.axis->points().data();
+    if (a.even) {
+      // Branch-free over the block: the label guessed by arithmetic and checked; t[q] marks the
+      // pairs whose value is not exactly the guessed label, settled by the shared rule after.
+      const double top = a.last + 1.0;
+      bool any_miss = false;
+      for (int64_t q = 0; q < count; ++q) {
+        double xi = x[q];
+        if constexpr (kLevel) {
+          outside[q] = std::max(outside[q], OffGrid(xi, lo, hi, scale));
+          xi = std::clamp(xi, lo, hi);
+        }
+        const double s = (xi - lo) * inverse_step + 0.5;
+        const bool in = s >= 0.0 && s < top;
+        const int i = static_cast<int>(in ? s : 0.0);
+        const bool hit = in && labels[i] == xi;
+        base[q] += (hit ? i : 0) * stride;
+        any_miss |= !hit;
+        miss[q] = !hit;
+      }
+      if (!any_miss) return;
+      for (int64_t q = 0; q < count; ++q) {
+        if (!miss[q]) continue;
+        double xi = x[q];
+        if constexpr (kLevel) xi = std::clamp(xi, lo, hi);
+        const int node = DiscreteIndex(*a.axis, xi);
+        rejected[q] |= node < 0;
+        base[q] += (node < 0 ? 0 : node) * stride;
+      }
+      return;
+    }
     for (int64_t q = 0; q < count; ++q) {
       double xi = x[q];
       if constexpr (kLevel) {
@@ -111,7 +141,7 @@ DPEM_INLINE void Values(const NdKernelStage& st, const double* const* x, const d
   for (int i = 0; i < st.dims; ++i) {
     const NdKernelAxis& a = st.axes[i];
     double* t = a.discrete || kNearest ? nullptr : w.t[j++];
-    AxisPass<kNearest, kLevel>(a, x[i] + first, count, base, t, rejected, outside);
+    AxisPass<kNearest, kLevel>(a, x[i] + first, count, base, t, rejected, outside, w.miss);
   }
   // The corner sums: J, and V in the same cell with the same weights.
   const double* table = st.table;

@@ -48,6 +48,7 @@ struct NdKernelScratch {
   double* t[kMaxKernelDims] = {};
   uint8_t* rejected = nullptr;
   double* outside = nullptr;
+  uint8_t* miss = nullptr;  // a discrete state's value that is not its guessed label
 };
 
 // For pairs p = first .. first + count - 1 (count at most the scratch's size): values[p - first] = what Arrival::PairValue gives

@@ -92,6 +92,7 @@ class NdMinimizer {
     for (int i = 0; i < kMaxKernelDims; ++i) scratch.t[i] = t_.data() + i * capacity_;
     scratch.rejected = rejected_.data();
     scratch.outside = outside_.data();
+    scratch.miss = miss_.data();
     NdKernelValues(stage_, x_next, cost, feasible, first, count, scratch, values_.data(),
                    level_set_ ? levels_.data() : nullptr);
   }
@@ -108,6 +109,7 @@ class NdMinimizer {
     base_.resize(n);
     t_.resize(n * kMaxKernelDims);
     rejected_.resize(n);
+    miss_.resize(n);
     outside_.resize(n);
   }
 
@@ -121,7 +123,7 @@ class NdMinimizer {
   // The kernel's per-pair buffers (NdKernelScratch).
   mutable std::vector<int64_t> base_;
   mutable std::vector<double> t_;
-  mutable std::vector<uint8_t> rejected_;
+  mutable std::vector<uint8_t> rejected_, miss_;
   mutable std::vector<double> outside_;
 };
 
