@@ -84,8 +84,14 @@ Run Best(const std::function<dp::Solution()>& solve) {
     }
     const dp::Statistics& st = s.statistics;
     if (st.total_seconds() < best.total()) {
-      best = {INFINITY,       st.backward_seconds, st.forward_seconds, st.pairs_evaluated,
-              st.table_bytes, st.workspace_bytes,  s.cost,             st.num_threads};
+      best = {INFINITY,
+              st.backward_seconds,
+              st.forward_seconds,
+              st.pairs_evaluated,
+              st.table_bytes,
+              st.workspace_bytes,
+              s.cost,
+              st.num_threads};
     }
   }
   best.cpu = least_cpu;
@@ -305,9 +311,8 @@ void GenericTable(const std::vector<int>& node_counts, int stages) {
           nodes, level.threads, level.backward, static_cast<double>(level.pairs) / level.backward,
           none.backward, level.backward / none.backward, naive.seconds,
           naive.seconds / level.backward, floor, level.backward / floor,
-          j0 - naive.cost_to_go_initial,
-          Mib(level.table_bytes + level.workspace_bytes).c_str(), PeakRssMiB(), level.cpu,
-          naive_cpu, floor_cpu);
+          j0 - naive.cost_to_go_initial, Mib(level.table_bytes + level.workspace_bytes).c_str(),
+          PeakRssMiB(), level.cpu, naive_cpu, floor_cpu);
       std::fflush(stdout);
     }
   }
@@ -376,7 +381,8 @@ int main(int argc, char** argv) {
     if (want("floor")) FloorTable({{101, 21}, {401, 101}, {1001, 201}, {2001, 401}});
   }
   if (want("states")) StatesTable(quick);
-  if (want("generic")) GenericTable(quick ? std::vector<int>{51} : std::vector<int>{51, 101}, quick ? 50 : 200);
+  if (want("generic"))
+    GenericTable(quick ? std::vector<int>{51} : std::vector<int>{51, 101}, quick ? 50 : 200);
   if (want("scaling")) ScalingTable(quick);
   return 0;
 }

@@ -241,8 +241,9 @@ dp::Problem GenericTwoState::Make() const {
   p.model = std::make_shared<GenericModel>();
   p.grid = dp::StateGrid({dp::Axis::Uniform(0.0, 1.0, nodes), dp::Axis::Uniform(0.0, 1.0, nodes)},
                          {"x0", "x1"});
-  p.inputs = dp::InputGrid({dp::Input::Continuous("u0", dp::Axis::Uniform(-1.0, 1.0, input_points)),
-                            dp::Input::Continuous("u1", dp::Axis::Uniform(-1.0, 1.0, input_points))});
+  p.inputs =
+      dp::InputGrid({dp::Input::Continuous("u0", dp::Axis::Uniform(-1.0, 1.0, input_points)),
+                     dp::Input::Continuous("u1", dp::Axis::Uniform(-1.0, 1.0, input_points))});
   p.num_stages = stages;
   p.h = h;
   p.final_lower = Eigen::Vector2d(kBoxLo[0], kBoxLo[1]);
@@ -258,12 +259,13 @@ NaiveResult NaiveGenericSolve(const GenericTwoState& g) {
   std::vector<double> J(static_cast<std::size_t>(n * n), 0.0), V(J.size()), Jn(J.size()),
       Vn(J.size());
   auto box_distance = [&](double a, double b) {
-    return std::max({kBoxLo[0] - tol - a, a - kBoxHi[0] - tol, kBoxLo[1] - tol - b,
-                     b - kBoxHi[1] - tol});
+    return std::max(
+        {kBoxLo[0] - tol - a, a - kBoxHi[0] - tol, kBoxLo[1] - tol - b, b - kBoxHi[1] - tol});
   };
   auto bilinear = [&](const std::vector<double>& T, double a, double b) {
     const double sa = std::clamp(a, 0.0, 1.0) / dx, sb = std::clamp(b, 0.0, 1.0) / dx;
-    const int ia = std::min(static_cast<int>(sa), n - 2), ib = std::min(static_cast<int>(sb), n - 2);
+    const int ia = std::min(static_cast<int>(sa), n - 2),
+              ib = std::min(static_cast<int>(sb), n - 2);
     const double ta = sa - ia, tb = sb - ib;
     const double* r0 = &T[static_cast<std::size_t>(ib * n + ia)];
     const double* r1 = r0 + n;

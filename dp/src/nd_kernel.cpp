@@ -36,8 +36,9 @@ inline int DiscreteNode(const NdKernelAxis& a, const double* labels, double x) {
 
 template <bool kNearest, bool kLevel>
 DPEM_INLINE void AxisPass(const NdKernelAxis& a, const double* __restrict x, int64_t count,
-              int64_t* __restrict base, double* __restrict t, uint8_t* __restrict rejected,
-              double* __restrict outside, uint8_t* __restrict miss) {
+                          int64_t* __restrict base, double* __restrict t,
+                          uint8_t* __restrict rejected, double* __restrict outside,
+                          uint8_t* __restrict miss) {
   const double lo = a.lo, hi = a.hi, scale = a.scale, inverse_step = a.inverse_step;
   const int last = a.last;
   const int64_t stride = a.stride;
@@ -118,8 +119,8 @@ DPEM_INLINE void AxisPass(const NdKernelAxis& a, const double* __restrict x, int
 // C: the number of interpolated states (the corner sum over 2^C corners; with nearest, 0).
 template <int C, bool kNearest, bool kLevel>
 DPEM_INLINE void Values(const NdKernelStage& st, const double* const* x, const double* cost,
-            const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& w,
-            double* values, double* levels) {
+                        const uint8_t* feasible, int64_t first, int64_t count,
+                        const NdKernelScratch& w, double* values, double* levels) {
   const double infeasible = st.infeasible;
   int64_t* base = w.base;
   uint8_t* rejected = w.rejected;
@@ -174,8 +175,8 @@ DPEM_INLINE void Values(const NdKernelStage& st, const double* const* x, const d
 
 template <bool kNearest, bool kLevel>
 DPEM_INLINE void Dispatch(const NdKernelStage& st, const double* const* x, const double* cost,
-              const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& w,
-              double* values, double* levels) {
+                          const uint8_t* feasible, int64_t first, int64_t count,
+                          const NdKernelScratch& w, double* values, double* levels) {
   if constexpr (kNearest) {
     Values<0, true, kLevel>(st, x, cost, feasible, first, count, w, values, levels);
   } else {
@@ -209,8 +210,7 @@ __attribute__((target_clones("avx2", "default"))) void NdKernelValues(
       return Dispatch<true, true>(st, x_next, cost, feasible, first, count, scratch, values,
                                   levels);
     }
-    return Dispatch<true, false>(st, x_next, cost, feasible, first, count, scratch, values,
-                                 levels);
+    return Dispatch<true, false>(st, x_next, cost, feasible, first, count, scratch, values, levels);
   }
   if (level) {
     return Dispatch<false, true>(st, x_next, cost, feasible, first, count, scratch, values, levels);

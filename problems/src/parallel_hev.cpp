@@ -76,7 +76,8 @@ dp::Problem Assemble(const ParallelHevParams& p, const models::Gearbox& gearbox,
   if (p.gear_state) {
     std::vector<double> gears;
     for (int g = 0; g <= gearbox.num_gears(); ++g) gears.push_back(g);  // 0: neutral, at rest
-    axes.push_back(dp::Axis::Discrete(gears));  // the gear engaged, a label
+    // Labels: the gear engaged.
+    axes.push_back(dp::Axis::Discrete(gears));
     names.push_back("previous_gear");
   }
   problem.grid = dp::StateGrid(axes, names);

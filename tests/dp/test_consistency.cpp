@@ -193,8 +193,8 @@ class CoupledModel final : public dp::Model {
       for (int d = 0; d < continuous; ++d) {
         const double x = p.x[d][i];
         const double coupling = d == 0 ? 0.0 : 0.25 * (p.x[d - 1][i] - x);
-        p.x_next[d][i] = x + s.h * ((d == 0 ? u0 : 0.3 * (u0 - 0.5) + coupling) -
-                                    (d == 0 ? 0.0 : 0.1 * u1));
+        p.x_next[d][i] =
+            x + s.h * ((d == 0 ? u0 : 0.3 * (u0 - 0.5) + coupling) - (d == 0 ? 0.0 : 0.1 * u1));
       }
       double c = u0 * u0 + 0.25 * u1 + s.w[0] * (p.x[0][i] - 0.4) * (p.x[0][i] - 0.4);
       if (mode_) {

@@ -37,10 +37,10 @@ dp::Problem ModeProblem(bool stray, bool uniform_position) {
       if (u1 == 2.0 && u0 < 0.0) v.feasible()(i) = 0;
     }
   });
-  p.grid = dp::StateGrid({uniform_position ? dp::Axis::Uniform(0.0, 6.0, 7)
-                                           : dp::Axis::Points({0, 1, 2, 3, 4, 5, 6}),
-                          dp::Axis::Discrete({0.0, 1.0, 2.0})},
-                         {"position", "mode"});
+  p.grid = dp::StateGrid(
+      {uniform_position ? dp::Axis::Uniform(0.0, 6.0, 7) : dp::Axis::Points({0, 1, 2, 3, 4, 5, 6}),
+       dp::Axis::Discrete({0.0, 1.0, 2.0})},
+      {"position", "mode"});
   p.inputs = dp::InputGrid({dp::Input::Discrete("move", {-1.0, 0.0, 1.0}),
                             dp::Input::Discrete("next_mode", {0.0, 1.0, 2.0})});
   p.num_stages = kStages;

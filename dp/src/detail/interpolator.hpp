@@ -99,7 +99,8 @@ class Interpolator {
   int dims_;
   const double* table_ = nullptr;
   std::vector<int64_t> corner_offsets_;
-  std::vector<uint8_t> discrete_;  // per state: Axis::is_discrete (a value off the labels is outside)
+  // Per state: Axis::is_discrete (a value off the labels is outside).
+  std::vector<uint8_t> discrete_;
   mutable std::vector<double> point_;
   mutable std::vector<int> cell_;
   mutable std::vector<double> t_;

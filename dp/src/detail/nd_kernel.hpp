@@ -34,8 +34,8 @@ struct NdKernelStage {
   int continuous = 0;  // the number of interpolated (non-discrete) states
   NdKernelAxis axes[kMaxKernelDims];
   int64_t offsets[1 << kMaxKernelDims] = {};  // corner offsets over the interpolated states
-  const double* table = nullptr;  // J of the next stage
-  const double* level = nullptr;  // V of the next stage (level set), else nullptr
+  const double* table = nullptr;              // J of the next stage
+  const double* level = nullptr;              // V of the next stage (level set), else nullptr
   double infeasible = 0.0;
   bool nearest = false;
 };
@@ -51,9 +51,10 @@ struct NdKernelScratch {
   uint8_t* miss = nullptr;  // a discrete state's value that is not its guessed label
 };
 
-// For pairs p = first .. first + count - 1 (count at most the scratch's size): values[p - first] = what Arrival::PairValue gives
-// (plain rule) and, with the level set, levels[p - first] = what LevelArrival::At gives, or +inf
-// where NodeMinimizer skips the pair before asking (a pair the model broke).
+// For pairs p = first .. first + count - 1 (count at most the scratch's size): values[p - first] =
+// what Arrival::PairValue gives (plain rule) and, with the level set, levels[p - first] = what
+// LevelArrival::At gives, or +inf where NodeMinimizer skips the pair before asking (a pair the
+// model broke).
 void NdKernelValues(const NdKernelStage& stage, const double* const* x_next, const double* cost,
                     const uint8_t* feasible, int64_t first, int64_t count,
                     const NdKernelScratch& scratch, double* values, double* levels);

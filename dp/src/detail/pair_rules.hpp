@@ -12,7 +12,9 @@
 namespace dpem::dp::detail {
 
 // Whether the model left pair p usable: flagged feasible, with a finite stage cost.
-inline bool UsablePair(uint8_t feasible, double cost) { return feasible != 0 && std::isfinite(cost); }
+inline bool UsablePair(uint8_t feasible, double cost) {
+  return feasible != 0 && std::isfinite(cost);
+}
 
 // A pair's value from its stage cost and the cost-to-go j of its next state.
 inline double PairTotal(double cost, double j, double infeasible) {
