@@ -24,6 +24,7 @@
 #include "dpem/models/data_directory.hpp"
 #include "dpem/problems/parallel_hev.hpp"
 #include "kernel_floor.hpp"
+#include "nd_floor.hpp"
 
 namespace dp = dpem::dp;
 namespace models = dpem::models;
@@ -39,7 +40,29 @@ double PeakRssMiB() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
+// CPU seconds of the whole process (all threads). On a shared machine the wall time of a
+// one-thread run depends on the other load; its CPU time much less.
+double CpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// The least CPU seconds of `repeat` calls of f.
+template <class F>
+double LeastCpu(int repeat, F f) {
+  double best = INFINITY;
+  for (int r = 0; r < repeat; ++r) {
+    const double start = CpuSeconds();
+    f();
+    best = std::min(best, CpuSeconds() - start);
+  }
+  return best;
+}
+
 struct Run {
+  double cpu = INFINITY;  // the least CPU seconds of a solve (all threads)
   double backward = 0.0, forward = 0.0;
   int64_t pairs = 0;
   int64_t table_bytes = 0, workspace_bytes = 0;
@@ -52,18 +75,27 @@ struct Run {
 Run Best(const std::function<dp::Solution()>& solve) {
   Run best;
   best.backward = INFINITY;
+  double least_cpu = INFINITY;
   for (int r = 0; r < g_repeat; ++r) {
+    const double cpu_start = CpuSeconds();
     const dp::Solution s = solve();
+    least_cpu = std::min(least_cpu, CpuSeconds() - cpu_start);
     if (!s.ok()) {
       std::fprintf(stderr, "(a run ended %s: %s)\n", dp::ToString(s.status), s.message.c_str());
     }
     const dp::Statistics& st = s.statistics;
     if (st.total_seconds() < best.total()) {
-      best = {st.backward_seconds, st.forward_seconds, st.pairs_evaluated,
-              st.table_bytes,      st.workspace_bytes, s.cost,
+      best = {INFINITY,
+              st.backward_seconds,
+              st.forward_seconds,
+              st.pairs_evaluated,
+              st.table_bytes,
+              st.workspace_bytes,
+              s.cost,
               st.num_threads};
     }
   }
+  best.cpu = least_cpu;
   return best;
 }
 
@@ -211,11 +243,16 @@ void SocTablesTable(bool quick) {
 
 void StatesTable(bool quick) {
   std::printf(
-      "\n### More states: parallel HEV with the engine state and the previous gear (level "
-      "set)\n\n");
+      "\n### More states: parallel HEV with the engine state and the previous gear (discrete "
+      "states)\n\n"
+      "Backward sweep only (the forward run is not part of the comparison). floor: the bare "
+      "multi-state sweep of the same class (nd_floor.hpp: interpolation along SOC, the discrete "
+      "states indexed, J and V in one pass, the level-set choice) over the model's shifts at one "
+      "node.\n\n");
   std::printf(
-      "| problem | nodes | combinations | threads | total s | (x, u) pairs/s | tables MiB | peak "
-      "RSS MiB |\n|---|---|---|---|---|---|---|---|\n");
+      "| problem | nodes x combinations | threads | level set s | (x, u) pairs/s | none s | "
+      "level set / none | floor s | level set / floor | CPU s: level set, none, floor | tables "
+      "+ workspace MiB |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     const char* name;
     bool engine, gear;
@@ -234,12 +271,77 @@ void StatesTable(bool quick) {
     const dp::Problem p = ParallelHev(c.nx, c.nu, params);
     for (int threads : {1, 2}) {
       dp::Options o = Plain(threads);
+      o.forward = dp::ForwardMode::kInterpolatePolicy;
       o.boundary = dp::Boundary::kLevelSet;
-      const Run r = Best([&] { return dp::Solve(p, o); });
-      std::printf("| %s | %lld | %lld | %d | %.2f | %.3g | %s | %.0f |\n", c.name,
-                  static_cast<long long>(p.grid.num_nodes()),
-                  static_cast<long long>(p.inputs.num_combinations()), r.threads, r.total(),
-                  r.pairs_per_second(), Mib(r.table_bytes).c_str(), PeakRssMiB());
+      const Run level = Best([&] { return dp::Solve(p, o); });
+      o.boundary = dp::Boundary::kNone;
+      const Run none = Best([&] { return dp::Solve(p, o); });
+      double floor = INFINITY;
+      const double floor_cpu = LeastCpu(g_repeat, [&] {
+        floor = std::min(floor, dpem::bench::MultiStateFloorSeconds(p, threads));
+      });
+      std::printf(
+          "| %s | %lld x %lld | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %.2f, %.2f, %.2f | "
+          "%s |\n",
+          c.name, static_cast<long long>(p.grid.num_nodes()),
+          static_cast<long long>(p.inputs.num_combinations()), level.threads, level.backward,
+          static_cast<double>(level.pairs) / level.backward, none.backward,
+          level.backward / none.backward, floor, level.backward / floor, level.cpu, none.cpu,
+          floor_cpu, Mib(level.table_bytes + level.workspace_bytes).c_str());
+      std::fflush(stdout);
+    }
+  }
+}
+
+// The generic 2-state problem with a final box (nd_floor.hpp) against the naive nested loop and
+// the class floor, measured in the same run.
+void GenericTable(const std::vector<int>& node_counts, int stages) {
+  std::printf(
+      "\n### Generic 2-state problem with a final box, level set, 21 x 21 inputs, %d stages\n\n"
+      "naive: a plain nested loop (nd_floor.cpp, ~50 lines, bilinear interpolation, level-set "
+      "rule, 1 thread, no SIMD); floor: the bare 2-state sweep (interpolate J and V, add, "
+      "choose) over constant shifts.\n\n",
+      stages);
+  std::printf(
+      "| nodes | threads | dpem level set s | (x, u) pairs/s | dpem none s | level set / none | "
+      "naive s | naive / dpem | floor s | dpem / floor | J_0(x0) dpem - naive | tables + "
+      "workspace MiB | peak RSS MiB | CPU s: dpem level set, naive, floor |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int nodes : node_counts) {
+    dpem::bench::GenericTwoState g;
+    g.nodes = nodes;
+    g.stages = stages;
+    const dp::Problem p = g.Make();
+    dpem::bench::NaiveResult naive;
+    naive.seconds = INFINITY;
+    const double naive_cpu = LeastCpu(g_repeat, [&] {
+      const dpem::bench::NaiveResult n = dpem::bench::NaiveGenericSolve(g);
+      if (n.seconds < naive.seconds) naive = n;
+    });
+    for (int threads : {1, 2}) {
+      dp::Options o;
+      o.num_threads = threads;
+      o.boundary = dp::Boundary::kLevelSet;
+      double j0 = NAN;
+      const Run level = Best([&] {
+        dp::Solution s = dp::Solve(p, o);
+        j0 = s.cost_to_go_initial;
+        return s;
+      });
+      o.boundary = dp::Boundary::kNone;
+      const Run none = Best([&] { return dp::Solve(p, o); });
+      double floor = INFINITY;
+      const double floor_cpu = LeastCpu(g_repeat, [&] {
+        floor = std::min(floor, dpem::bench::MultiStateFloorSeconds(p, threads));
+      });
+      std::printf(
+          "| %d^2 | %d | %.3f | %.3g | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %.2g | %s | %.0f "
+          "| %.2f, %.2f, %.2f |\n",
+          nodes, level.threads, level.backward, static_cast<double>(level.pairs) / level.backward,
+          none.backward, level.backward / none.backward, naive.seconds,
+          naive.seconds / level.backward, floor, level.backward / floor,
+          j0 - naive.cost_to_go_initial, Mib(level.table_bytes + level.workspace_bytes).c_str(),
+          PeakRssMiB(), level.cpu, naive_cpu, floor_cpu);
       std::fflush(stdout);
     }
   }
@@ -278,7 +380,7 @@ void ScalingTable(bool quick) {
 int main(int argc, char** argv) {
   dp::PreferShortOpenMpSpinning(argv);
   bool quick = false;
-  std::string only;  // one table: grids, variants, floor, soc-tables, states or scaling
+  std::string only;  // one table: grids, variants, floor, soc-tables, states, generic or scaling
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -289,7 +391,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: dp_benchmark [--quick] [--repeat R] "
-                   "[--only grids|variants|floor|soc-tables|states|scaling]\n");
+                   "[--only grids|variants|floor|soc-tables|states|generic|scaling]\n");
       return 2;
     }
   }
@@ -309,6 +411,8 @@ int main(int argc, char** argv) {
   }
   if (want("soc-tables")) SocTablesTable(quick);
   if (want("states")) StatesTable(quick);
+  if (want("generic"))
+    GenericTable(quick ? std::vector<int>{51} : std::vector<int>{51, 101}, quick ? 50 : 200);
   if (want("scaling")) ScalingTable(quick);
   return 0;
 }
