@@ -6,9 +6,11 @@
 #include <cmath>
 #include <vector>
 
+#include "dp/constant_input.hpp"
 #include "dpem/dp.hpp"
 
 namespace dp = dpem::dp;
+using dp::testing::ConstantInput;
 
 namespace {
 
@@ -83,20 +85,6 @@ dp::Problem Step(double upper) {
   p.initial_state = Eigen::VectorXd::Constant(1, 0.5);
   return p;
 }
-
-class ConstantInput final : public dp::Controller {
- public:
-  explicit ConstantInput(double u) : u_(u) {}
-  std::string name() const override { return "constant"; }
-  bool Decide(const dp::Stage&, std::span<const double>, dp::StageEvaluator&,
-              std::span<double> u) override {
-    u[0] = u_;
-    return true;
-  }
-
- private:
-  double u_;
-};
 
 }  // namespace
 
