@@ -400,19 +400,25 @@ dp::Problem Coupled(int states, bool uniform, bool discrete_mode) {
   return p;
 }
 
+// Whether n doubles at a and b are the same bytes (memcmp must not see the null data of an empty
+// array, which an infeasible result's trajectory is).
+bool SameBytes(const double* a, const double* b, std::size_t n) {
+  return n == 0 || std::memcmp(a, b, n * sizeof(double)) == 0;
+}
+
 void ExpectBitwise(const dp::Solution& a, const dp::Solution& b) {
   ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
   ASSERT_TRUE(a.cost_to_go && b.cost_to_go);
   const auto& ja = a.cost_to_go->values;
   const auto& jb = b.cost_to_go->values;
   ASSERT_EQ(ja.size(), jb.size());
-  EXPECT_EQ(std::memcmp(ja.data(), jb.data(), ja.size() * sizeof(double)), 0);
+  EXPECT_TRUE(SameBytes(ja.data(), jb.data(), ja.size()));
   ASSERT_EQ(a.level_set != nullptr, b.level_set != nullptr);
   if (a.level_set) {
     const auto& va = a.level_set->values;
     const auto& vb = b.level_set->values;
     ASSERT_EQ(va.size(), vb.size());
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0);
+    EXPECT_TRUE(SameBytes(va.data(), vb.data(), va.size()));
   }
   for (int k = 0; k < a.policy->num_stages(); ++k) {
     for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
@@ -421,13 +427,12 @@ void ExpectBitwise(const dp::Solution& a, const dp::Solution& b) {
   }
   EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
   ASSERT_EQ(a.trajectory.states.size(), b.trajectory.states.size());
-  EXPECT_EQ(std::memcmp(a.trajectory.states.data(), b.trajectory.states.data(),
-                        a.trajectory.states.size() * sizeof(double)),
-            0);
+  EXPECT_TRUE(SameBytes(a.trajectory.states.data(), b.trajectory.states.data(),
+                        static_cast<std::size_t>(a.trajectory.states.size())));
   ASSERT_EQ(a.trajectory.inputs.size(), b.trajectory.inputs.size());
-  EXPECT_EQ(std::memcmp(a.trajectory.inputs.data(), b.trajectory.inputs.data(),
-                        a.trajectory.inputs.size() * sizeof(double)),
-            0);  // NaN after the run leaves the feasible set, so not ==
+  // NaN after the run leaves the feasible set, so not ==.
+  EXPECT_TRUE(SameBytes(a.trajectory.inputs.data(), b.trajectory.inputs.data(),
+                        static_cast<std::size_t>(a.trajectory.inputs.size())));
 }
 
 }  // namespace
