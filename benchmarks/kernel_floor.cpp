@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "detail/uniform_kernel.hpp"  // dp's internal fast-path kernel
+#include "grid_inputs.hpp"
 
 namespace dpem::bench {
 
@@ -130,16 +131,9 @@ PrecomputedStage Precompute(const dp::Problem& problem) {
 
   const dp::Stage stage = problem.StageAt(HighDemandStage(problem));
 
-  std::vector<std::vector<double>> grid_u(static_cast<std::size_t>(problem.inputs.dims()),
-                                          std::vector<double>(static_cast<std::size_t>(nu)));
-  std::vector<double> u(static_cast<std::size_t>(problem.inputs.dims()));
-  for (int64_t c = 0; c < nu; ++c) {
-    problem.inputs.CombinationValues(c, u.data());
-    for (std::size_t j = 0; j < u.size(); ++j) grid_u[j][static_cast<std::size_t>(c)] = u[j];
-  }
-  std::vector<const double*> grid_ptrs;
-  for (auto& g : grid_u) grid_ptrs.push_back(g.data());
-  const dp::InputSet inputs{nu, grid_ptrs.data()};
+  const GridInputs grid_inputs(problem);
+  const std::vector<std::vector<double>>& grid_u = grid_inputs.values;
+  const dp::InputSet inputs = grid_inputs.set();
   std::vector<double> stage_values(static_cast<std::size_t>(model.num_stage_values() * nu));
   model.PrepareStage(stage, inputs, stage_values.data());
   // The model's state-only part, for a model that has one.
@@ -265,16 +259,8 @@ double InlineBatteryFloorSeconds(const dp::Problem& problem, int threads) {
   const dp::Axis& axis = problem.grid.axis(0);
   const int64_t nodes = problem.grid.num_nodes();
   const int64_t nu = problem.inputs.num_combinations();
-  std::vector<std::vector<double>> grid_u(static_cast<std::size_t>(problem.inputs.dims()),
-                                          std::vector<double>(static_cast<std::size_t>(nu)));
-  std::vector<double> u(static_cast<std::size_t>(problem.inputs.dims()));
-  for (int64_t c = 0; c < nu; ++c) {
-    problem.inputs.CombinationValues(c, u.data());
-    for (std::size_t j = 0; j < u.size(); ++j) grid_u[j][static_cast<std::size_t>(c)] = u[j];
-  }
-  std::vector<const double*> grid_ptrs;
-  for (auto& g : grid_u) grid_ptrs.push_back(g.data());
-  const dp::InputSet inputs{nu, grid_ptrs.data()};
+  const GridInputs grid_inputs(problem);
+  const dp::InputSet inputs = grid_inputs.set();
   std::vector<double> stage_values(static_cast<std::size_t>(model.num_stage_values() * nu));
   const dp::Stage stage = problem.StageAt(HighDemandStage(problem));
   model.PrepareStage(stage, inputs, stage_values.data());

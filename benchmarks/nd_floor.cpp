@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "dpem/dp/model.hpp"
+#include "grid_inputs.hpp"
 
 namespace dpem::bench {
 
@@ -45,16 +46,8 @@ Shifts ModelShifts(const dp::Problem& problem) {
   }
   const dp::Stage stage = problem.StageAt(k);
   const auto n = static_cast<std::size_t>(nu);
-  std::vector<std::vector<double>> u(static_cast<std::size_t>(problem.inputs.dims()),
-                                     std::vector<double>(n));
-  std::vector<double> values(u.size());
-  for (int64_t c = 0; c < nu; ++c) {
-    problem.inputs.CombinationValues(c, values.data());
-    for (std::size_t j = 0; j < u.size(); ++j) u[j][static_cast<std::size_t>(c)] = values[j];
-  }
-  std::vector<const double*> u_ptrs;
-  for (auto& v : u) u_ptrs.push_back(v.data());
-  const dp::InputSet inputs{nu, u_ptrs.data()};
+  const GridInputs grid_inputs(problem);
+  const dp::InputSet inputs = grid_inputs.set();
   std::vector<double> stage_values(static_cast<std::size_t>(model.num_stage_values()) * n);
   model.PrepareStage(stage, inputs, stage_values.data());
   std::vector<double> node(static_cast<std::size_t>(dims));
@@ -79,7 +72,7 @@ Shifts ModelShifts(const dp::Problem& problem) {
   set.num_set_states = 1;
   set.num_set_inputs = nu;
   set.x = x_ptrs.data();
-  set.u = u_ptrs.data();
+  set.u = grid_inputs.pointers.data();
   set.input_index = index.data();
   set.stage_values = stage_values.data();
   set.stage_values_stride = nu;

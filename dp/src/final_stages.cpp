@@ -22,7 +22,7 @@ FinalStagesSearch::FinalStagesSearch(const Problem& problem, int requested, doub
       dims_(problem.grid.dims()),
       cost_sign_(cost_sign),
       scale_(static_cast<std::size_t>(dims_)),
-      terminal_table_(problem.grid, Interpolation::kLinear, kInf) {
+      terminal_cost_(problem) {
   if (!HasFinalBox(problem)) return;
   const double nu = static_cast<double>(problem.inputs.num_combinations());
   double pairs = 0.0, power = 1.0;
@@ -44,9 +44,6 @@ FinalStagesSearch::FinalStagesSearch(const Problem& problem, int requested, doub
     level.feasible.resize(n);
     level.next.resize(static_cast<std::size_t>(dims_));
   }
-  if (problem.terminal_cost_table.size() > 0) {
-    terminal_table_.set_table(problem.terminal_cost_table.data());
-  }
 }
 
 double FinalStagesSearch::BoxDistance(const double* x) const {
@@ -58,15 +55,6 @@ double FinalStagesSearch::BoxDistance(const double* x) const {
     d = std::max(d, std::max(lo - x[i], x[i] - hi) * scale_[static_cast<std::size_t>(i)]);
   }
   return d;
-}
-
-double FinalStagesSearch::TerminalCost(const double* x) const {
-  // As the forward simulator totals it.
-  if (problem_.terminal_cost) {
-    return problem_.terminal_cost(std::span<const double>(x, static_cast<std::size_t>(dims_)));
-  }
-  if (problem_.terminal_cost_table.size() > 0) return terminal_table_(x);
-  return 0.0;
 }
 
 bool FinalStagesSearch::Better(const Outcome& a, const Outcome& b) {
@@ -100,7 +88,7 @@ FinalStagesSearch::Outcome FinalStagesSearch::Search(int k, const double* x,
     }
     Outcome o;
     if (k + 1 == num_stages_) {
-      const double terminal = TerminalCost(next.data());
+      const double terminal = TerminalCostAt(next.data());
       if (!std::isfinite(terminal)) continue;
       o.feasible = true;
       o.distance = BoxDistance(next.data());

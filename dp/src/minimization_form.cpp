@@ -12,20 +12,6 @@ MinimizationModel::MinimizationModel(const Problem& problem, bool maximize)
       maximize_(maximize),
       bounded_(problem.has_input_bounds()) {}
 
-bool MinimizationModel::Allowed(int k, const double* const* u, int64_t p) const {
-  const int m = problem_.inputs.dims();
-  const double tol = problem_.bound_tolerance;
-  for (int j = 0; j < m; ++j) {
-    if (problem_.input_lower.size() > 0 && !(u[j][p] >= problem_.input_lower(k, j) - tol)) {
-      return false;
-    }
-    if (problem_.input_upper.size() > 0 && !(u[j][p] <= problem_.input_upper(k, j) + tol)) {
-      return false;
-    }
-  }
-  return true;
-}
-
 void MinimizationModel::Evaluate(const Stage& stage, const PairSet& pairs) const {
   inner_->Evaluate(stage, pairs);
   if (maximize_) {
@@ -33,7 +19,7 @@ void MinimizationModel::Evaluate(const Stage& stage, const PairSet& pairs) const
   }
   if (bounded_) {
     for (int64_t p = 0; p < pairs.size; ++p) {
-      if (!Allowed(stage.k, pairs.u, p)) pairs.feasible[p] = 0;
+      if (!problem_.InputAllowed(stage.k, pairs.u, p)) pairs.feasible[p] = 0;
     }
   }
 }
@@ -44,7 +30,7 @@ bool MinimizationModel::InverseState(const Stage& stage, const InputSet& inputs,
   if (!inner_->InverseState(stage, inputs, stage_values, x_next, x)) return false;
   if (bounded_) {
     for (int64_t c = 0; c < inputs.size; ++c) {
-      if (Allowed(stage.k, inputs.u, c)) continue;
+      if (problem_.InputAllowed(stage.k, inputs.u, c)) continue;
       for (int i = 0; i < num_states(); ++i) x[i][c] = std::numeric_limits<double>::quiet_NaN();
     }
   }
@@ -59,7 +45,7 @@ bool MinimizationModel::StateIncrement(const Stage& stage, const InputSet& input
   }
   for (int64_t c = 0; c < inputs.size; ++c) {
     if (maximize_) cost[c] = -cost[c];
-    if (bounded_ && !Allowed(stage.k, inputs.u, c)) feasible[c] = 0;
+    if (bounded_ && !problem_.InputAllowed(stage.k, inputs.u, c)) feasible[c] = 0;
   }
   return true;
 }

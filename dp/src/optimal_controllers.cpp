@@ -84,7 +84,7 @@ bool PolicyController::Rollout(int k, std::span<const double> x, StageEvaluator&
   }
   fallbacks_ = fallbacks;
   if (!ok) return false;
-  total += final_stages_.TerminalCost(rollout_x_.data());
+  total += final_stages_.TerminalCostAt(rollout_x_.data());
   if (!std::isfinite(total)) return false;
   *lands = final_stages_.BoxDistance(rollout_x_.data()) <= 0.0;
   *cost = final_stages_.cost_sign() * total;

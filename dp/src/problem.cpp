@@ -171,11 +171,11 @@ double Problem::UpperBound(int k, int i) const {
   return state_upper.size() > 0 ? std::min(grid_hi, state_upper(k, i)) : grid_hi;
 }
 
-bool Problem::InputAllowed(int k, const double* u) const {
+bool Problem::InputAllowed(int k, const double* const* u, int64_t i) const {
   const double tol = bound_tolerance;
   for (int j = 0; j < inputs.dims(); ++j) {
-    if (input_lower.size() > 0 && !(u[j] >= input_lower(k, j) - tol)) return false;
-    if (input_upper.size() > 0 && !(u[j] <= input_upper(k, j) + tol)) return false;
+    if (input_lower.size() > 0 && !(u[j][i] >= input_lower(k, j) - tol)) return false;
+    if (input_upper.size() > 0 && !(u[j][i] <= input_upper(k, j) + tol)) return false;
   }
   return true;
 }

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "detail/interpolator.hpp"
+#include "detail/terminal_cost.hpp"
 
 namespace dpem::dp {
 
@@ -138,15 +138,10 @@ void StageEvaluator::Run(int k, std::span<const double> x, const InputSet& input
   // bounds of the next stage.
   const double tol = problem_.bound_tolerance;
   const bool input_bounds = problem_.has_input_bounds();
-  u_point_.resize(static_cast<std::size_t>(m));
   for (int64_t p = 0; p < size; ++p) {
     auto& f = result_.feasible[static_cast<std::size_t>(p)];
     if (!std::isfinite(result_.cost[static_cast<std::size_t>(p)])) f = 0;
-    if (input_bounds && f) {
-      for (int j = 0; j < m; ++j)
-        u_point_[static_cast<std::size_t>(j)] = u_ptrs_[static_cast<std::size_t>(j)][p];
-      if (!problem_.InputAllowed(k, u_point_.data())) f = 0;
-    }
+    if (input_bounds && f && !problem_.InputAllowed(k, u_ptrs_.data(), p)) f = 0;
     for (int i = 0; i < n && f; ++i) {
       const double xi = result_.x_next[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
       if (!(xi >= problem_.LowerBound(k + 1, i) - tol &&
@@ -225,15 +220,7 @@ SimulationResult Simulate(const Problem& problem, Controller& controller) {
     }
   }
 
-  double terminal = 0.0;
-  if (problem.terminal_cost) {
-    terminal = problem.terminal_cost(x);
-  } else if (problem.terminal_cost_table.size() > 0) {
-    detail::Interpolator interp(problem.grid, Interpolation::kLinear,
-                                std::numeric_limits<double>::infinity());
-    interp.set_table(problem.terminal_cost_table.data());
-    terminal = interp(x.data());
-  }
+  const double terminal = detail::TerminalCost(problem)(x.data());
   bool in_box = true;
   for (int i = 0; i < n; ++i) {
     const double xi = x[static_cast<std::size_t>(i)];

@@ -126,6 +126,28 @@ double InitialCostToGo(const Problem& problem, const Options& options,
   return j0(problem.initial_state.data());
 }
 
+// The DP controller, on the problem's minimization form (null where the problem is its own).
+std::unique_ptr<Controller> OptimalController(const Problem& problem,
+                                              std::shared_ptr<const Problem> minimized,
+                                              const Solution& solution) {
+  if (!solution.policy)
+    throw std::invalid_argument("MakeOptimalController: the solution has no policy");
+  const Options& options = solution.options;
+  if (options.forward == ForwardMode::kReoptimize) {
+    if (!solution.cost_to_go) {
+      throw std::invalid_argument("MakeOptimalController: kReoptimize needs the stored cost-to-go");
+    }
+    if (options.boundary == Boundary::kLevelSet && !solution.level_set) {
+      throw std::invalid_argument("MakeOptimalController: the level set needs its stored tables");
+    }
+    return std::make_unique<detail::ReoptimizingController>(problem, std::move(minimized), options,
+                                                            solution.cost_to_go, solution.level_set,
+                                                            solution.boundary_lines);
+  }
+  return std::make_unique<detail::PolicyController>(problem, solution.policy, options,
+                                                    solution.boundary_lines);
+}
+
 }  // namespace
 
 int64_t EstimateSolveBytes(const Problem& problem, const Options& options) {
@@ -222,7 +244,7 @@ Solution Solve(const Problem& problem, const Options& options) {
 
   if (sol.cost_to_go_initial < infeasible) sol.cost_to_go_initial *= sign;
   // Forward simulation from the continuous x0.
-  std::unique_ptr<Controller> controller = MakeOptimalController(problem, sol);
+  std::unique_ptr<Controller> controller = OptimalController(problem, minimized, sol);
   SimulationResult sim = Simulate(problem, *controller);
   st.forward_seconds = sim.seconds;
   st.pairs_evaluated += sim.pairs_evaluated;
@@ -285,23 +307,7 @@ Solution Solve(const Problem& problem, const Options& options) {
 
 std::unique_ptr<Controller> MakeOptimalController(const Problem& problem,
                                                   const Solution& solution) {
-  if (!solution.policy)
-    throw std::invalid_argument("MakeOptimalController: the solution has no policy");
-  const Options& options = solution.options;
-  std::shared_ptr<const Problem> minimized = detail::MinimizationForm(problem, options);
-  if (options.forward == ForwardMode::kReoptimize) {
-    if (!solution.cost_to_go) {
-      throw std::invalid_argument("MakeOptimalController: kReoptimize needs the stored cost-to-go");
-    }
-    if (options.boundary == Boundary::kLevelSet && !solution.level_set) {
-      throw std::invalid_argument("MakeOptimalController: the level set needs its stored tables");
-    }
-    return std::make_unique<detail::ReoptimizingController>(problem, std::move(minimized), options,
-                                                            solution.cost_to_go, solution.level_set,
-                                                            solution.boundary_lines);
-  }
-  return std::make_unique<detail::PolicyController>(problem, solution.policy, options,
-                                                    solution.boundary_lines);
+  return OptimalController(problem, detail::MinimizationForm(problem, solution.options), solution);
 }
 
 }  // namespace dpem::dp

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "detail/interpolator.hpp"
+#include "detail/terminal_cost.hpp"
 #include "dpem/dp/problem.hpp"
 #include "dpem/dp/simulate.hpp"
 
@@ -40,7 +40,7 @@ class FinalStagesSearch {
   // inside, with the bound tolerance), as the level set measures it.
   double BoxDistance(const double* x) const;
   // The terminal cost at x as the forward simulator totals it (not times cost_sign).
-  double TerminalCost(const double* x) const;
+  double TerminalCostAt(const double* x) const { return terminal_cost_(x); }
   double cost_sign() const { return cost_sign_; }
 
  private:
@@ -68,7 +68,7 @@ class FinalStagesSearch {
   double cost_sign_;
   std::vector<double> scale_;
   std::vector<Level> levels_;
-  Interpolator terminal_table_;
+  TerminalCost terminal_cost_;
 };
 
 }  // namespace dpem::dp::detail

@@ -38,9 +38,6 @@ class MinimizationModel final : public Model {
                       double* increment, double* cost, uint8_t* feasible) const override;
 
  private:
-  // Whether input combination p of the arrays u[j][p] keeps the bounds of stage k.
-  bool Allowed(int k, const double* const* u, int64_t p) const;
-
   const Problem& problem_;
   std::shared_ptr<const Model> inner_;
   bool maximize_;

@@ -74,8 +74,9 @@ struct Problem {
   double FinalLower(int i) const;
   double FinalUpper(int i) const;
   bool has_input_bounds() const { return input_lower.size() > 0 || input_upper.size() > 0; }
-  // Whether input vector u (inputs.dims() values) keeps the input bounds of stage k.
-  bool InputAllowed(int k, const double* u) const;
+  // Whether input combination i of the arrays u[j][i] (one per input) keeps the input bounds of
+  // stage k.
+  bool InputAllowed(int k, const double* const* u, int64_t i) const;
 };
 
 }  // namespace dpem::dp

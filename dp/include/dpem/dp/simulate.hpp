@@ -53,7 +53,6 @@ class StageEvaluator {
   std::vector<std::vector<double>> x_;  // [state][candidate]: x repeated
   std::vector<std::vector<double>> u_;  // [input][candidate]
   std::vector<int32_t> input_index_;
-  std::vector<double> u_point_;  // one candidate's inputs, for the input bounds
   std::vector<const double*> x_ptrs_, u_ptrs_, one_ptrs_;
   std::vector<double*> x_next_ptrs_, signal_ptrs_;
   StageEvaluation result_;
