@@ -13,6 +13,7 @@
 #include "detail/backward.hpp"
 #include "detail/input_table.hpp"
 #include "detail/line_search.hpp"
+#include "detail/nd_shift.hpp"
 #include "detail/node_minimizer.hpp"
 #include "detail/point_evaluator.hpp"
 #include "detail/stage_tables.hpp"
@@ -94,7 +95,8 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
   f.workspace_bytes = threads * Workspace::Bytes(problem, f.states_per_block, capacity) +
                       InputTable::Bytes(problem, capacity) +
                       (options.boundary == Boundary::kLine ? LineSearch::Bytes(problem) : 0) +
-                      (problem.grid.dims() == 1 && options.fast_paths ? nu * 17 : 0);  // shifts
+                      (problem.grid.dims() == 1 && options.fast_paths ? nu * 17 : 0) +  // shifts
+                      NdShift::Bytes(problem, options);
   return f;
 }
 
@@ -145,6 +147,8 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
   std::vector<double> shift_increment(shift_capable ? static_cast<std::size_t>(nu) : 0);
   std::vector<double> shift_cost(shift_increment.size());
   std::vector<uint8_t> shift_feasible(shift_increment.size());
+  // The same with discrete states (Model::StateShift).
+  NdShift nd_shift(problem, options);
 
   std::atomic<bool> abort{false};
   std::exception_ptr error;
@@ -172,6 +176,7 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
                              shift_increment.data(), shift_cost.data(), shift_feasible.data());
     const double* next_table = tables.table(k + 1);
     const double* next_level = tables.level(k + 1);
+    const bool nd_shifted = nd_shift.Prepare(model, stage, inputs, next_table, next_level);
     int64_t feasible_points = 0, input_points = 0;
 
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : feasible_points, input_points, pairs)
@@ -196,6 +201,16 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
             commit(first + s,
                    ws.minimizer.MinimizeShift(ws.node_values[0], shift_increment.data(),
                                               shift_cost.data(), shift_feasible.data(), nu));
+          }
+          pairs += size;
+          continue;
+        }
+        if (nd_shifted) {
+          const auto continuous = static_cast<std::size_t>(nd_shift.continuous_state());
+          for (int64_t s = 0; s < count; ++s) {
+            stage_points.Values(k, first + s, ws.node_values.data());
+            commit(first + s, ws.minimizer.MinimizeNdShift(nd_shift, first + s,
+                                                           ws.node_values[continuous]));
           }
           pairs += size;
           continue;

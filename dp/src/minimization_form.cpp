@@ -43,11 +43,24 @@ bool MinimizationModel::StateIncrement(const Stage& stage, const InputSet& input
   if (!inner_->StateIncrement(stage, inputs, stage_values, increment, cost, feasible)) {
     return false;
   }
+  Adjust(stage, inputs, cost, feasible);
+  return true;
+}
+
+bool MinimizationModel::StateShift(const Stage& stage, const InputSet& inputs,
+                                   const double* stage_values, const double* labels,
+                                   double* const* next, double* cost, uint8_t* feasible) const {
+  if (!inner_->StateShift(stage, inputs, stage_values, labels, next, cost, feasible)) return false;
+  Adjust(stage, inputs, cost, feasible);
+  return true;
+}
+
+void MinimizationModel::Adjust(const Stage& stage, const InputSet& inputs, double* cost,
+                               uint8_t* feasible) const {
   for (int64_t c = 0; c < inputs.size; ++c) {
     if (maximize_) cost[c] = -cost[c];
     if (bounded_ && !problem_.InputAllowed(stage.k, inputs.u, c)) feasible[c] = 0;
   }
-  return true;
 }
 
 std::shared_ptr<const Problem> MinimizationForm(const Problem& problem, const Options& options) {

@@ -23,8 +23,9 @@ struct Scratch {
   BatteryPairs battery;  // the signals' battery at every pair
   Mask feasible;
   std::vector<int32_t> index_of;
+  Array was_on, previous_gear;  // StateShift: the present labels as every pair's state
   void Resize(Eigen::Index n) {
-    for (Array* a : {&current, &soc_rate}) {
+    for (Array* a : {&current, &soc_rate, &was_on, &previous_gear}) {
       if (a->size() != n) a->resize(n);
     }
     if (feasible.size() != n) feasible.resize(n);
@@ -210,6 +211,30 @@ bool ParallelHevModel::StateIncrement(const dp::Stage&, const dp::InputSet& inpu
                                       uint8_t* feasible) const {
   if (!constant_battery_ || engine_state_ || gear_state_) return false;
   SocStateIncrement(inputs, stage_values, increment, cost, feasible);
+  return true;
+}
+
+bool ParallelHevModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
+                                  const double* stage_values, const double* labels,
+                                  double* const* next, double* cost, uint8_t* feasible) const {
+  if (!constant_battery_ || !(engine_state_ || gear_state_)) return false;
+  const int64_t n = inputs.size;
+  SocStateIncrement(inputs, stage_values, next[0], cost, feasible);
+  // Evaluate's rules for the discrete states, every combination starting from `labels`.
+  Scratch& s = ThreadScratch();
+  s.Resize(static_cast<Eigen::Index>(n));
+  const double* x[3] = {nullptr, nullptr, nullptr};
+  if (engine_state_) {
+    s.was_on.setConstant(labels[engine_index_]);
+    x[engine_index_] = s.was_on.data();
+  }
+  if (gear_state_) {
+    s.previous_gear.setConstant(labels[gear_index_]);
+    x[gear_index_] = s.previous_gear.data();
+  }
+  for (int64_t p = 0; p < n; ++p) s.index_of[static_cast<std::size_t>(p)] = static_cast<int32_t>(p);
+  DiscreteStates(x, next, stage_values + kEngineOn * n, stage_values + kGear * n,
+                 s.index_of.data(), n, cost);
   return true;
 }
 

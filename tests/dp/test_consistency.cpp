@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "dpem/dp.hpp"
+#include "bitwise.hpp"
 #include "final_state_problems.hpp"
 
 namespace dp = dpem::dp;
@@ -400,41 +401,6 @@ dp::Problem Coupled(int states, bool uniform, bool discrete_mode) {
   return p;
 }
 
-// Whether n doubles at a and b are the same bytes (memcmp must not see the null data of an empty
-// array, which an infeasible result's trajectory is).
-bool SameBytes(const double* a, const double* b, std::size_t n) {
-  return n == 0 || std::memcmp(a, b, n * sizeof(double)) == 0;
-}
-
-void ExpectBitwise(const dp::Solution& a, const dp::Solution& b) {
-  ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
-  ASSERT_TRUE(a.cost_to_go && b.cost_to_go);
-  const auto& ja = a.cost_to_go->values;
-  const auto& jb = b.cost_to_go->values;
-  ASSERT_EQ(ja.size(), jb.size());
-  EXPECT_TRUE(SameBytes(ja.data(), jb.data(), ja.size()));
-  ASSERT_EQ(a.level_set != nullptr, b.level_set != nullptr);
-  if (a.level_set) {
-    const auto& va = a.level_set->values;
-    const auto& vb = b.level_set->values;
-    ASSERT_EQ(va.size(), vb.size());
-    EXPECT_TRUE(SameBytes(va.data(), vb.data(), va.size()));
-  }
-  for (int k = 0; k < a.policy->num_stages(); ++k) {
-    for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
-      ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
-    }
-  }
-  EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
-  ASSERT_EQ(a.trajectory.states.size(), b.trajectory.states.size());
-  EXPECT_TRUE(SameBytes(a.trajectory.states.data(), b.trajectory.states.data(),
-                        static_cast<std::size_t>(a.trajectory.states.size())));
-  ASSERT_EQ(a.trajectory.inputs.size(), b.trajectory.inputs.size());
-  // NaN after the run leaves the feasible set, so not ==.
-  EXPECT_TRUE(SameBytes(a.trajectory.inputs.data(), b.trajectory.inputs.data(),
-                        static_cast<std::size_t>(a.trajectory.inputs.size())));
-}
-
 }  // namespace
 
 TEST(Consistency, NdFastPathEqualsTheGeneralCodeBitwise) {
@@ -463,8 +429,8 @@ TEST(Consistency, NdFastPathEqualsTheGeneralCodeBitwise) {
                            (mode ? " mode" : "") + " " + dp::ToString(boundary) + " " +
                            dp::ToString(interpolation) + " " + std::to_string(infeasible));
               const dp::Solution a = dp::Solve(p, fast);
-              ExpectBitwise(a, dp::Solve(p, general));
-              ExpectBitwise(a, dp::Solve(p, two));
+              dp::testing::ExpectBitwise(a, dp::Solve(p, general));
+              dp::testing::ExpectBitwise(a, dp::Solve(p, two));
               checked += a.ok() ? 1 : 0;
             }
           }

@@ -36,8 +36,14 @@ class MinimizationModel final : public Model {
                     const double* x_next, double* const* x) const override;
   bool StateIncrement(const Stage& stage, const InputSet& inputs, const double* stage_values,
                       double* increment, double* cost, uint8_t* feasible) const override;
+  bool StateShift(const Stage& stage, const InputSet& inputs, const double* stage_values,
+                  const double* labels, double* const* next, double* cost,
+                  uint8_t* feasible) const override;
 
  private:
+  // A shift's costs and feasibility over all combinations, as Evaluate adjusts its pairs'.
+  void Adjust(const Stage& stage, const InputSet& inputs, double* cost, uint8_t* feasible) const;
+
   const Problem& problem_;
   std::shared_ptr<const Model> inner_;
   bool maximize_;

@@ -9,6 +9,7 @@
 #include "detail/arrival.hpp"
 #include "detail/level_set.hpp"
 #include "detail/nd_minimizer.hpp"
+#include "detail/nd_shift.hpp"
 #include "detail/pair_rules.hpp"
 #include "detail/uniform_minimizer_1d.hpp"
 #include "dpem/dp/options.hpp"
@@ -124,6 +125,13 @@ class NodeMinimizer {
       r.cost_to_go = arrival_.infeasible();
     }
     return r;
+  }
+
+  // Minimize at grid node `node` of a stage that `shift` prepared (Model::StateShift), from the
+  // node's continuous value x.
+  NodeResult MinimizeNdShift(const NdShift& shift, int64_t node, double x) const {
+    if (shift.level_set()) return FromLevel(shift.MinimizeLevel(node, x), 0);
+    return FromPlain(shift.MinimizePlain(node, x), 0);
   }
 
   // Whether the fast path (one uniform state, no level set) applies at the stage set last, so

@@ -45,6 +45,12 @@ class ParallelHevModel final : public dp::Model {
   bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
                       const double* stage_values, double* increment, double* cost,
                       uint8_t* feasible) const override;
+  // The same beside the engine and previous-gear states: the SOC change, the fuel plus the start
+  // and shift costs, and the next flag and gear depend on the input and the present flag and
+  // gear only.
+  bool StateShift(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
+                  const double* labels, double* const* next, double* cost,
+                  uint8_t* feasible) const override;
   // A SOC-dependent battery's OCV and resistances, once per stage and state.
   int num_node_values() const override;
   void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,

@@ -136,6 +136,26 @@ class Model {
                               double* /*cost*/, uint8_t* /*feasible*/) const {
     return false;
   }
+
+  // Optional, the same for models with discrete states (Axis::Discrete): where at a stage the
+  // continuous states shift by amounts, and the discrete states go to labels, that depend on the
+  // input and on the discrete states' present labels only (an SOC with a constant battery beside
+  // the engine's on/off flag and the previous gear, say). For the discrete states' labels in
+  // `labels` (labels[i] for a discrete state i; the entries of the continuous states are NaN and
+  // must not be used), where Evaluate would give, for every value of the continuous states,
+  // x_next[i] = x[i] + next[i][c] for a continuous state i (that one floating-point addition),
+  // x_next[i] = next[i][c] for a discrete state i, cost[c] and feasible[c] for combination c of
+  // `inputs`, the model writes these arrays and returns true. The backward sweep's fast path
+  // (one continuous state on a uniform axis beside discrete ones) then skips Evaluate at that
+  // stage, with results bitwise equal to Evaluate's. Called once per stage and combination of
+  // the discrete states' labels, from one thread, after PrepareStage; `stage_values` as for
+  // InverseState. Returns false, the default, where the shift does not hold.
+  virtual bool StateShift(const Stage& /*stage*/, const InputSet& /*inputs*/,
+                          const double* /*stage_values*/, const double* /*labels*/,
+                          double* const* /*next*/, double* /*cost*/,
+                          uint8_t* /*feasible*/) const {
+    return false;
+  }
 };
 
 }  // namespace dpem::dp

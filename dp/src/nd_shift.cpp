@@ -1,0 +1,207 @@
+#include "detail/nd_shift.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "detail/pair_rules.hpp"
+
+namespace dpem::dp::detail {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// As LevelArrival: distances in units of the state's grid span.
+double SpanScale(const Axis& axis) {
+  const double span = axis.hi() - axis.lo();
+  return span > 0.0 ? 1.0 / span : 1.0;
+}
+
+// Whether the path suits the problem: one continuous state on a uniform axis, the others
+// discrete, no boundary line (whose cells need the general interpolation).
+bool Suits(const Problem& problem, const Options& options, int* continuous) {
+  const StateGrid& grid = problem.grid;
+  if (!options.fast_paths || grid.dims() < 2 || options.boundary == Boundary::kLine) return false;
+  if (grid.num_nodes() >= std::numeric_limits<int32_t>::max() / 2) return false;
+  int found = -1;
+  for (int i = 0; i < grid.dims(); ++i) {
+    if (grid.axis(i).is_discrete()) continue;
+    if (found >= 0) return false;
+    found = i;
+  }
+  if (found < 0) return false;
+  const Axis& axis = grid.axis(found);
+  if (!axis.is_uniform() || axis.size() < 2) return false;
+  *continuous = found;
+  return true;
+}
+
+int64_t Padded(int64_t n) { return (n + 3) / 4 * 4; }
+
+int64_t Combinations(const StateGrid& grid) {
+  int64_t n = 1;
+  for (int i = 0; i < grid.dims(); ++i) n *= grid.axis(i).is_discrete() ? grid.axis(i).size() : 1;
+  return n;
+}
+
+}  // namespace
+
+int64_t NdShift::Bytes(const Problem& problem, const Options& options) {
+  int continuous;
+  if (!Suits(problem, options, &continuous)) return 0;
+  const int64_t nodes = problem.grid.num_nodes();
+  const int64_t nu = problem.inputs.num_combinations();
+  const int64_t per_input = Combinations(problem.grid) * Padded(nu) * (4 * 8 + 4);
+  const int64_t cells = nodes * (options.boundary == Boundary::kLevelSet ? 4 : 2) * 8;
+  return per_input + cells + nodes * 4 + nu * (problem.grid.dims() * 8 + 9);
+}
+
+NdShift::NdShift(const Problem& problem, const Options& options) : problem_(problem) {
+  eligible_ = Suits(problem, options, &continuous_);
+  if (!eligible_) return;
+  const StateGrid& grid = problem.grid;
+  level_set_ = options.boundary == Boundary::kLevelSet;
+  nearest_ = options.interpolation == Interpolation::kNearest;
+  for (int i = 0; i < grid.dims(); ++i) {
+    if (grid.axis(i).is_discrete()) discrete_.push_back(i);
+  }
+  combinations_ = Combinations(grid);
+  nu_ = problem.inputs.num_combinations();
+  padded_ = Padded(nu_);
+  const int64_t nodes = grid.num_nodes();
+  combination_of_node_.resize(static_cast<std::size_t>(nodes));
+  for (int64_t n = 0; n < nodes; ++n) {
+    int64_t d = 0, weight = 1;
+    for (int i : discrete_) {
+      d += grid.Index(n, i) * weight;
+      weight *= grid.axis(i).size();
+    }
+    combination_of_node_[static_cast<std::size_t>(n)] = static_cast<int32_t>(d);
+  }
+  // Sized once per solve; the padding stays unusable.
+  const auto entries = static_cast<std::size_t>(combinations_ * padded_);
+  increment_.assign(entries, 0.0);
+  cost_d_.assign(entries, 0.0);
+  outside_.assign(entries, -kInf);
+  usable_.assign(entries, 0);
+  base_.assign(entries, 0);
+  // A cell's four values (level set) are one 32-byte load: aligned, no load spans two lines.
+  cells_.assign(static_cast<std::size_t>(nodes * (level_set_ ? 4 : 2) + 8), 0.0);
+  const auto address = reinterpret_cast<std::uintptr_t>(cells_.data());
+  cells_begin_ = cells_.data() + ((64 - address % 64) % 64) / sizeof(double);
+  labels_.assign(static_cast<std::size_t>(grid.dims()), std::nan(""));
+  const auto nu = static_cast<std::size_t>(nu_);
+  next_.assign(static_cast<std::size_t>(grid.dims()), std::vector<double>(nu));
+  for (auto& v : next_) next_ptrs_.push_back(v.data());
+  cost_.resize(nu);
+  feasible_.resize(nu);
+
+  const Axis& axis = grid.axis(continuous_);
+  kernel_.lo = axis.lo();
+  kernel_.hi = axis.hi();
+  kernel_.inverse_step = axis.inverse_step();
+  kernel_.last = axis.size() - 1;
+  kernel_.stride = static_cast<int>(grid.stride(continuous_));
+  kernel_.scale = SpanScale(axis);
+  kernel_.cells = cells_begin_;
+  kernel_.infeasible = options.infeasible_cost;
+}
+
+bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& inputs,
+                      const double* table, const double* level) {
+  const int k_next = stage.k + 1;
+  if (!eligible_ || k_next >= problem_.num_stages) return false;
+  const StateGrid& grid = problem_.grid;
+  for (int64_t d = 0; d < combinations_; ++d) {
+    int64_t rest = d;
+    for (int i : discrete_) {
+      const int size = grid.axis(i).size();
+      labels_[static_cast<std::size_t>(i)] = grid.axis(i)[static_cast<int>(rest % size)];
+      rest /= size;
+    }
+    std::fill(feasible_.begin(), feasible_.end(), uint8_t{1});
+    if (!model.StateShift(stage, inputs.combinations(), inputs.stage_values(), labels_.data(),
+                          next_ptrs_.data(), cost_.data(), feasible_.data())) {
+      return false;
+    }
+    Settle(d, k_next);
+  }
+  if (!level_set_) {
+    const double tol = problem_.bound_tolerance;
+    kernel_.lower = problem_.LowerBound(k_next, continuous_) - tol;
+    kernel_.upper = problem_.UpperBound(k_next, continuous_) + tol;
+  }
+  InterleaveTables(table, level);
+  return true;
+}
+
+void NdShift::Settle(int64_t d, int k_next) {
+  const StateGrid& grid = problem_.grid;
+  const double tol = problem_.bound_tolerance;
+  const std::size_t offset = static_cast<std::size_t>(d * padded_);
+  for (int64_t c = 0; c < nu_; ++c) {
+    const auto u = static_cast<std::size_t>(c);
+    // NdKernelValues' rules for the discrete states, in state order.
+    bool rejected = !UsablePair(feasible_[u], cost_[u]);
+    double outside = -kInf;
+    int64_t base = 0;
+    for (int i : discrete_) {
+      const Axis& axis = grid.axis(i);
+      double y = next_[static_cast<std::size_t>(i)][u];
+      if (level_set_) {
+        outside = std::max(outside, OffGrid(y, axis.lo(), axis.hi(), SpanScale(axis)));
+        y = std::clamp(y, axis.lo(), axis.hi());
+      } else {
+        const double lower = problem_.LowerBound(k_next, i) - tol;
+        const double upper = problem_.UpperBound(k_next, i) + tol;
+        rejected = rejected || !(y >= lower && y <= upper);
+      }
+      const int node = DiscreteIndex(axis, y);
+      rejected = rejected || node < 0;
+      base += std::max(node, 0) * grid.stride(i);
+    }
+    increment_[offset + u] = next_[static_cast<std::size_t>(continuous_)][u];
+    cost_d_[offset + u] = cost_[u];
+    usable_[offset + u] = rejected ? 0 : -1;
+    base_[offset + u] = static_cast<int32_t>(base);
+    outside_[offset + u] = outside;
+  }
+}
+
+void NdShift::InterleaveTables(const double* table, const double* level) {
+  const int64_t nodes = problem_.grid.num_nodes();
+  const int64_t stride = kernel_.stride;
+  // Only nodes that start a cell along the continuous axis are read.
+  double* out = cells_begin_;
+  if (level_set_) {
+    for (int64_t b = 0; b + stride < nodes; ++b) {
+      out[4 * b] = table[b];
+      out[4 * b + 1] = table[b + stride];
+      out[4 * b + 2] = level[b];
+      out[4 * b + 3] = level[b + stride];
+    }
+  } else {
+    for (int64_t b = 0; b + stride < nodes; ++b) {
+      out[2 * b] = table[b];
+      out[2 * b + 1] = table[b + stride];
+    }
+  }
+}
+
+NdShiftInputs NdShift::InputsOf(int64_t node) const {
+  const std::size_t offset =
+      static_cast<std::size_t>(combination_of_node_[static_cast<std::size_t>(node)] * padded_);
+  NdShiftInputs in;
+  in.increment = increment_.data() + offset;
+  in.cost = cost_d_.data() + offset;
+  in.usable = usable_.data() + offset;
+  in.base = base_.data() + offset;
+  in.outside = outside_.data() + offset;
+  in.count = nu_;
+  in.padded = padded_;
+  return in;
+}
+
+}  // namespace dpem::dp::detail
