@@ -92,7 +92,8 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
   f.table_bytes = PolicyTable::BytesFor(problem.num_stages, nodes, nu) +
                   table_sets * (tables * nodes * 8 + nodes * 8);  // J_0 (V_0) kept
   if (options.boundary == Boundary::kLine) f.table_bytes += (problem.num_stages + 1) * 6 * 8;
-  f.workspace_bytes = threads * Workspace::Bytes(problem, f.states_per_block, capacity) +
+  f.workspace_bytes = threads * (Workspace::Bytes(problem, f.states_per_block, capacity) +
+                                 NdMinimizer::CellBytes(problem, options)) +
                       InputTable::Bytes(problem, capacity) +
                       (options.boundary == Boundary::kLine ? LineSearch::Bytes(problem) : 0) +
                       (problem.grid.dims() == 1 && options.fast_paths ? nu * 17 : 0) +  // shifts

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "detail/bilinear_kernel.hpp"
 #include "detail/nd_kernel.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
@@ -60,6 +62,38 @@ class NdMinimizer {
       stage_.offsets[c] = offset;
     }
     Reserve(problem.inputs.num_combinations());  // a node's pairs: sized once per solve
+    // Two continuous states on uniform axes, interpolated: the fused kernel.
+    bilinear_ = grid.dims() == 2 && continuous == 2 && stage_.axes[0].uniform &&
+                stage_.axes[1].uniform && !stage_.nearest;
+    if (bilinear_) {
+      for (int i = 0; i < 2; ++i) {
+        bilinear_stage_.lo[i] = stage_.axes[i].lo;
+        bilinear_stage_.hi[i] = stage_.axes[i].hi;
+        bilinear_stage_.inverse_step[i] = stage_.axes[i].inverse_step;
+        bilinear_stage_.last[i] = stage_.axes[i].last;
+        bilinear_stage_.scale[i] = stage_.axes[i].scale;
+      }
+      bilinear_stage_.stride = static_cast<int>(grid.stride(1));
+      bilinear_stage_.infeasible = stage_.infeasible;
+      const auto quads = static_cast<std::size_t>(grid.num_nodes() * 4);
+      j_cells_.Resize(quads);
+      if (level_set_) v_cells_.Resize(quads);
+    }
+  }
+
+  // What the fused two-state kernel's cell tables take per thread (0 where it does not apply).
+  static int64_t CellBytes(const Problem& problem, const Options& options) {
+    const StateGrid& grid = problem.grid;
+    if (!options.fast_paths || grid.dims() != 2 || options.boundary == Boundary::kLine ||
+        options.interpolation == Interpolation::kNearest) {
+      return 0;
+    }
+    for (int i = 0; i < 2; ++i) {
+      const Axis& a = grid.axis(i);
+      if (a.is_discrete() || !a.is_uniform() || a.size() < 2) return 0;
+    }
+    const int64_t tables = options.boundary == Boundary::kLevelSet ? 2 : 1;
+    return tables * (grid.num_nodes() * 4 + 4) * 8;
   }
 
   // Prepares for next states at stage k_next with J = `table` and, for the level set, V =
@@ -77,10 +111,37 @@ class NdMinimizer {
         stage_.axes[i].upper = problem_->UpperBound(k_next, i) + tol;
       }
     }
+    if (bilinear_) {
+      for (int i = 0; i < 2; ++i) {
+        bilinear_stage_.lower[i] = stage_.axes[i].lower;
+        bilinear_stage_.upper[i] = stage_.axes[i].upper;
+      }
+      // Blocks of one stage share the tables: their cells are gathered once per stage and thread.
+      if (table != quads_table_ || k_next != quads_stage_) {
+        j_cells_.Fill(problem_->grid, table);
+        if (level_set_) v_cells_.Fill(problem_->grid, level);
+        quads_table_ = table;
+        quads_stage_ = k_next;
+      }
+      bilinear_stage_.j_cells = j_cells_.data();
+      bilinear_stage_.v_cells = level_set_ ? v_cells_.data() : nullptr;
+    }
     return true;
   }
 
   bool active() const { return active_; }
+  // Whether the stage goes through the fused two-state kernel (Bilinear*), not Evaluate.
+  bool bilinear() const { return active_ && bilinear_; }
+  PlainMinimum BilinearPlain(const double* const* x_next, const double* cost,
+                             const uint8_t* feasible, int64_t first, int64_t count) const {
+    return detail::BilinearPlain(bilinear_stage_, x_next[0] + first, x_next[1] + first,
+                                 cost + first, feasible + first, count);
+  }
+  LevelMinimum BilinearLevel(const double* const* x_next, const double* cost,
+                             const uint8_t* feasible, int64_t first, int64_t count) const {
+    return detail::BilinearLevel(bilinear_stage_, x_next[0] + first, x_next[1] + first,
+                                 cost + first, feasible + first, count);
+  }
 
   // Fills values() (and levels()) for the pairs first .. first + count - 1, as
   // NdKernelValues.
@@ -113,10 +174,43 @@ class NdMinimizer {
     outside_.resize(n);
   }
 
+  // A table's cells as quads of their corners (BilinearKernelStage), 32-byte aligned.
+  class CellQuads {
+   public:
+    void Resize(std::size_t n) {
+      storage_.assign(n + 4, 0.0);
+      const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
+      begin_ = storage_.data() + ((32 - address % 32) % 32) / sizeof(double);
+    }
+    void Fill(const StateGrid& grid, const double* table) {
+      const int n0 = grid.axis(0).size(), n1 = grid.axis(1).size();
+      for (int i1 = 0; i1 + 1 < n1; ++i1) {
+        for (int i0 = 0; i0 + 1 < n0; ++i0) {
+          const int64_t b = i0 + int64_t{i1} * n0;
+          double* q = begin_ + 4 * b;
+          q[0] = table[b];
+          q[1] = table[b + 1];
+          q[2] = table[b + n0];
+          q[3] = table[b + 1 + n0];
+        }
+      }
+    }
+    const double* data() const { return begin_; }
+
+   private:
+    std::vector<double> storage_;
+    double* begin_ = nullptr;
+  };
+
   const Problem* problem_;
   bool level_set_;
   bool eligible_;
   bool active_ = false;
+  bool bilinear_ = false;
+  BilinearKernelStage bilinear_stage_;
+  CellQuads j_cells_, v_cells_;
+  const double* quads_table_ = nullptr;
+  int quads_stage_ = -1;
   NdKernelStage stage_;
   mutable int64_t capacity_ = 0;
   mutable std::vector<double> values_, levels_;

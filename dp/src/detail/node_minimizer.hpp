@@ -84,6 +84,10 @@ class NodeMinimizer {
   // Minimize on the N-dimensional kernel's pair values: the same rules over the same values.
   NodeResult MinimizeNd(const double* const* x_next, const double* cost, const uint8_t* feasible,
                         int64_t first, int64_t count) const {
+    if (nd_.bilinear()) {
+      if (level_set_) return FromLevel(nd_.BilinearLevel(x_next, cost, feasible, first, count), 0);
+      return FromPlain(nd_.BilinearPlain(x_next, cost, feasible, first, count), 0);
+    }
     nd_.Evaluate(x_next, cost, feasible, first, count);
     const double* values = nd_.values();
     if (!level_set_) {

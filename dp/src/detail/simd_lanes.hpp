@@ -1,0 +1,170 @@
+// What the 4-wide SIMD kernels of the multi-state fast paths share (nd_shift_kernel.cpp,
+// bilinear_kernel.cpp): the lane types, the location on a uniform axis (Axis::LocateUniform lane
+// by lane) and the running minima of the plain and level-set rules over groups of four pairs,
+// reduced to what PlainMinimum and LevelMinimum would find pair by pair. Only for translation
+// units compiled with -Wno-psabi semantics (the vectors pass between inlined functions only).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "detail/pair_rules.hpp"
+#include "dpem/dp/axis.hpp"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace dpem::dp::detail::simd {
+
+using Vec = double __attribute__((vector_size(32)));
+using Mask = int64_t __attribute__((vector_size(32)));
+using Index = int32_t __attribute__((vector_size(16)));  // converts with one instruction
+using Vec2 = double __attribute__((vector_size(16)));
+
+#define DPEM_LANES_INLINE inline __attribute__((always_inline))
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+DPEM_LANES_INLINE Vec Splat(double v) { return Vec{v, v, v, v}; }
+
+// Axis::LocateUniform over four values: the cell, the snapped fraction, and whether x lies on the
+// axis (cell 0 elsewhere).
+struct Located {
+  Index cell;
+  Vec t;
+  Mask inside;
+};
+DPEM_LANES_INLINE Located LocateUniform(Vec x, double lo, double inverse_step, int last) {
+  constexpr double kTol = Axis::kEdgeTolerance;
+  const Vec zero = Splat(0.0);
+  const Vec s = (x - Splat(lo)) * Splat(inverse_step);
+  Located r;
+  r.inside = (s >= Splat(-kTol)) & (s <= Splat(last + kTol));
+  const Vec s_safe = r.inside ? s : zero;
+  Index i = __builtin_convertvector(s_safe, Index);
+  const Index last_cell = Index{1, 1, 1, 1} * (last - 1);
+  i = i > last_cell ? last_cell : i;
+  const Vec f = s_safe - __builtin_convertvector(i, Vec);
+  const Vec t0 = f < Splat(kTol) ? zero : f;
+  r.t = f > Splat(1.0 - kTol) ? Splat(1.0) : t0;
+  r.cell = i;
+  return r;
+}
+
+// Level set: OffGrid and std::clamp over four values.
+DPEM_LANES_INLINE Vec OffGrid(Vec x, double lo, double hi, double scale) {
+  const Vec below = Splat(lo) - x, above = x - Splat(hi);
+  return (below < above ? above : below) * Splat(scale);
+}
+DPEM_LANES_INLINE Vec Max(Vec a, Vec b) { return a < b ? b : a; }  // std::max(a, b)
+DPEM_LANES_INLINE Vec Clamp(Vec x, double lo, double hi) {
+  const Vec l = Splat(lo), h = Splat(hi);
+  return x < l ? l : (h < x ? h : x);
+}
+
+// The four values at each lane's `node` of a table of quads (4 doubles per node, 32-byte
+// aligned), as four vectors: column i holds each lane's value i.
+struct Quads {
+  Vec c0, c1, c2, c3;
+};
+DPEM_LANES_INLINE Quads LoadQuads(const double* table, Index node) {
+  Vec q0, q1, q2, q3;
+  __builtin_memcpy(&q0, table + 4 * int64_t{node[0]}, sizeof q0);
+  __builtin_memcpy(&q1, table + 4 * int64_t{node[1]}, sizeof q1);
+  __builtin_memcpy(&q2, table + 4 * int64_t{node[2]}, sizeof q2);
+  __builtin_memcpy(&q3, table + 4 * int64_t{node[3]}, sizeof q3);
+  const Vec a = __builtin_shufflevector(q0, q1, 0, 4, 2, 6);
+  const Vec b = __builtin_shufflevector(q0, q1, 1, 5, 3, 7);
+  const Vec e = __builtin_shufflevector(q2, q3, 0, 4, 2, 6);
+  const Vec g = __builtin_shufflevector(q2, q3, 1, 5, 3, 7);
+  return {__builtin_shufflevector(a, e, 0, 1, 4, 5), __builtin_shufflevector(b, g, 0, 1, 4, 5),
+          __builtin_shufflevector(a, e, 2, 3, 6, 7), __builtin_shufflevector(b, g, 2, 3, 6, 7)};
+}
+
+// WithOffGrid over four values.
+DPEM_LANES_INLINE Vec WithOffGrid(Vec v, Vec outside) {
+  return outside > Splat(0.0) ? Max(v, outside) : v;
+}
+
+// Of the lanes' (value, pair) candidates where `valid`, the least value and among equal ones the
+// lowest pair: every lane kept its own first occurrence, so this is the first occurrence overall.
+// `carried` is the candidate's other value (the level set's cost at the least V).
+struct Pick {
+  double value = kInf;
+  int64_t index = -1;
+  double carried = 0.0;
+};
+DPEM_LANES_INLINE Pick Least(const Vec& value, const Vec& index, const Mask& valid,
+                             const Vec& carried) {
+  Pick p;
+  for (int l = 0; l < 4; ++l) {
+    if (!valid[l]) continue;
+    const auto i = static_cast<int64_t>(index[l]);
+    if (p.index < 0 || value[l] < p.value || (value[l] == p.value && i < p.index)) {
+      p = {value[l], i, carried[l]};
+    }
+  }
+  return p;
+}
+
+// PlainMinimum over groups of four pairs (lane l sees pairs 4 g + l).
+struct PlainLanes {
+  Vec best = Splat(kInf);  // not the penalty: values above it must compete too
+  Vec best_index = Splat(0.0);
+  // `value` of pairs `index`; lanes that are not pairs (padding) must hold +inf.
+  DPEM_LANES_INLINE void Take(Vec value, Vec index) {
+    const Mask better = value < best;
+    best = better ? value : best;
+    best_index = better ? index : best_index;
+  }
+  // PlainMinimum takes the first pair whatever its value: a lane that kept nothing holds +inf at
+  // pair 0, so that pair 0 is found where no value lies below +inf.
+  DPEM_LANES_INLINE PlainMinimum Result(double infeasible) const {
+    const Pick p = Least(best, best_index, Mask{-1, -1, -1, -1}, best);
+    PlainMinimum m(infeasible, 0);
+    m.best = p.value;
+    m.best_p = p.index;
+    return m;
+  }
+};
+
+// LevelMinimum over groups of four pairs.
+struct LevelLanes {
+  explicit LevelLanes(double infeasible)
+      : best(Splat(infeasible)), least_value(Splat(infeasible)), infeasible_(infeasible) {}
+  Vec best, best_index = Splat(-1.0);
+  Vec least = Splat(kInf), least_value, least_index = Splat(-1.0);
+  // LevelMinimum::Take for the lanes where `take` (the pairs NodeMinimizer lets in).
+  DPEM_LANES_INLINE void Take(Mask take, Vec level, Vec value, Vec index) {
+    const Mask lower = take & (level < least);
+    least = lower ? level : least;
+    least_value = lower ? value : least_value;
+    least_index = lower ? index : least_index;
+    const Mask better = take & (level <= Splat(0.0)) & (value < best);
+    best = better ? value : best;
+    best_index = better ? index : best_index;
+  }
+  DPEM_LANES_INLINE LevelMinimum Result() const {
+    LevelMinimum m(infeasible_, kInf);
+    const Vec zero = Splat(0.0);
+    const Pick b = Least(best, best_index, best_index >= zero, best);
+    if (b.index >= 0) {
+      m.best = b.value;
+      m.best_p = b.index;
+    }
+    const Pick l = Least(least, least_index, least_index >= zero, least_value);
+    if (l.index >= 0) {
+      m.least_level = l.value;
+      m.least_level_value = l.carried;
+      m.least_p = l.index;
+    }
+    return m;
+  }
+
+ private:
+  double infeasible_;
+};
+
+}  // namespace dpem::dp::detail::simd
+
+#pragma GCC diagnostic pop
