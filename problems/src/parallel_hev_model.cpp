@@ -233,8 +233,8 @@ bool ParallelHevModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
     x[gear_index_] = s.previous_gear.data();
   }
   for (int64_t p = 0; p < n; ++p) s.index_of[static_cast<std::size_t>(p)] = static_cast<int32_t>(p);
-  DiscreteStates(x, next, stage_values + kEngineOn * n, stage_values + kGear * n,
-                 s.index_of.data(), n, cost);
+  DiscreteStates(x, next, stage_values + kEngineOn * n, stage_values + kGear * n, s.index_of.data(),
+                 n, cost);
   return true;
 }
 

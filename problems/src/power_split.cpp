@@ -236,7 +236,7 @@ dp::Problem PowerSplitProblem::Build(const models::Cycle& input_cycle,
   std::vector<dp::Axis> axes = {dp::Axis::Uniform(p.soc.min, p.soc.max, state_points)};
   std::vector<std::string> names = {"soc"};
   if (p.engine_state) {
-    axes.push_back(dp::Axis::Points({0.0, 1.0}));
+    axes.push_back(dp::Axis::Discrete({0.0, 1.0}));  // its next value is the input's flag
     names.push_back("engine_was_on");
   }
   problem.grid = dp::StateGrid(axes, names);

@@ -275,4 +275,12 @@ bool PowerSplitModel::StateIncrement(const dp::Stage&, const dp::InputSet& input
   return true;
 }
 
+bool PowerSplitModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
+                                 const double* stage_values, const double* labels,
+                                 double* const* next, double* cost, uint8_t* feasible) const {
+  if (!constant_battery_ || !engine_state_) return false;
+  SocEngineShift(inputs, stage_values, labels, params_.start_fuel, next, cost, feasible);
+  return true;
+}
+
 }  // namespace dpem::problems::detail

@@ -270,7 +270,7 @@ dp::Problem SeriesHevProblem::Build(const models::Cycle& input_cycle,
   std::vector<dp::Input> inputs = {
       dp::Input::Continuous("genset_power", dp::Axis::Uniform(0.0, max_power, input_points))};
   if (p.engine_state) {
-    axes.push_back(dp::Axis::Points({0.0, 1.0}));
+    axes.push_back(dp::Axis::Discrete({0.0, 1.0}));  // its next value is the input's flag
     names.push_back("engine_was_on");
     inputs.push_back(dp::Input::Discrete("engine_on", {0.0, 1.0}));
   }

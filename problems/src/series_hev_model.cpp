@@ -294,4 +294,12 @@ bool SeriesHevModel::StateIncrement(const dp::Stage&, const dp::InputSet& inputs
   return true;
 }
 
+bool SeriesHevModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
+                                const double* stage_values, const double* labels,
+                                double* const* next, double* cost, uint8_t* feasible) const {
+  if (!constant_battery_ || !engine_state_) return false;
+  SocEngineShift(inputs, stage_values, labels, start_fuel_, next, cost, feasible);
+  return true;
+}
+
 }  // namespace dpem::problems::detail

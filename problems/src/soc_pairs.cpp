@@ -154,6 +154,16 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   }
 }
 
+namespace {
+
+// The start cost of turning the engine on (now_on) from was_on: one definition for the pairs and
+// the shifts, so that both add the same bits.
+inline double StartCost(double start_fuel, double now_on, double was_on) {
+  return start_fuel * now_on * (1.0 - was_on);
+}
+
+}  // namespace
+
 void AddEngineStarts(const dp::PairSet& pairs, int engine_index, double start_fuel) {
   const double* on = pairs.stage_values + kEngineOn * pairs.stage_values_stride;
   const double* was_on = pairs.x[engine_index];
@@ -161,7 +171,18 @@ void AddEngineStarts(const dp::PairSet& pairs, int engine_index, double start_fu
   for (int64_t p = 0; p < pairs.size; ++p) {
     const double now_on = on[pairs.input_index[p]];
     next[p] = now_on;
-    pairs.cost[p] += start_fuel * now_on * (1.0 - was_on[p]);
+    pairs.cost[p] += StartCost(start_fuel, now_on, was_on[p]);
+  }
+}
+
+void SocEngineShift(const dp::InputSet& inputs, const double* stage_values, const double* labels,
+                    double start_fuel, double* const* next, double* cost, uint8_t* feasible) {
+  SocStateIncrement(inputs, stage_values, next[0], cost, feasible);
+  const int64_t n = inputs.size;
+  const double* on = stage_values + kEngineOn * n;
+  for (int64_t i = 0; i < n; ++i) {
+    next[1][i] = on[i];
+    cost[i] += StartCost(start_fuel, on[i], labels[1]);
   }
 }
 

@@ -49,6 +49,10 @@ class PowerSplitModel final : public dp::Model {
   bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
                       const double* stage_values, double* increment, double* cost,
                       uint8_t* feasible) const override;
+  // The same beside the engine on/off state: the start cost depends on the flag only.
+  bool StateShift(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
+                  const double* labels, double* const* next, double* cost,
+                  uint8_t* feasible) const override;
 
   // The operating points of n combinations (engine speed[i], engine torque[i]) at stage k.
   void Operate(int k, const double* speed, const double* torque, Eigen::Index n,

@@ -57,6 +57,10 @@ class SeriesHevModel final : public dp::Model {
   bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
                       const double* stage_values, double* increment, double* cost,
                       uint8_t* feasible) const override;
+  // The same beside the engine on/off state: the start cost depends on the flag only.
+  bool StateShift(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
+                  const double* labels, double* const* next, double* cost,
+                  uint8_t* feasible) const override;
 
   // The genset at n inputs: engine power[i] and, with the engine state, on[i] (else nullptr).
   void Genset(const double* power, const double* on, Eigen::Index n, GensetOperation& op) const;

@@ -51,6 +51,13 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
 // cost of every pair that starts the engine.
 void AddEngineStarts(const dp::PairSet& pairs, int engine_index, double start_fuel);
 
+// Model::StateShift for a constant battery with the engine on/off state at index 1 (series and
+// power-split): the SOC change, the fuel plus start_fuel where the input starts an engine that
+// was off (`labels[1]`), the next flag and the feasibility, as EvaluateSocPairs and
+// AddEngineStarts apply them.
+void SocEngineShift(const dp::InputSet& inputs, const double* stage_values, const double* labels,
+                    double start_fuel, double* const* next, double* cost, uint8_t* feasible);
+
 // Model::InverseState for a constant battery: x = x_next - change, NaN where infeasible.
 void InverseSocShift(const dp::InputSet& inputs, const double* stage_values, const double* x_next,
                      double* const* x);

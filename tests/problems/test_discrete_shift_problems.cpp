@@ -1,0 +1,103 @@
+// The ready-made problems with discrete states (the engine on/off flag, the previous gear) take
+// the discrete-shift fast path (dp::Model::StateShift): their results must be the bytes of the
+// general code (fast_paths = false, which evaluates every pair) and of the same grid with the
+// discrete states declared as ordinary interpolated axes, for the plain rule and the level set.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <functional>
+#include <string>
+
+#include "dpem/dp.hpp"
+#include "dpem/models/builtin_cycles.hpp"
+#include "dpem/problems/parallel_hev.hpp"
+#include "dpem/problems/power_split.hpp"
+#include "dpem/problems/series_hev.hpp"
+
+namespace dp = dpem::dp;
+namespace pr = dpem::problems;
+namespace models = dpem::models;
+
+namespace {
+
+void ExpectSameBytes(const dp::Solution& a, const dp::Solution& b) {
+  ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
+  ASSERT_TRUE(a.cost_to_go && b.cost_to_go);
+  const auto& ja = a.cost_to_go->values;
+  const auto& jb = b.cost_to_go->values;
+  ASSERT_EQ(ja.size(), jb.size());
+  EXPECT_EQ(std::memcmp(ja.data(), jb.data(), ja.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
+  for (int k = 0; k < a.policy->num_stages(); ++k) {
+    for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
+      ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
+    }
+  }
+}
+
+// The same problem with every discrete axis replaced by an interpolated one on the same points.
+dp::Problem Interpolated(const dp::Problem& p) {
+  dp::Problem q = p;
+  std::vector<dp::Axis> axes;
+  for (int i = 0; i < p.grid.dims(); ++i) {
+    const dp::Axis& a = p.grid.axis(i);
+    axes.push_back(a.is_discrete() ? dp::Axis::Points({a.points().begin(), a.points().end()}) : a);
+  }
+  q.grid = dp::StateGrid(axes, p.grid.names());
+  return q;
+}
+
+void CheckProblem(const std::string& name, const dp::Problem& p) {
+  int discrete = 0;
+  for (int i = 0; i < p.grid.dims(); ++i) discrete += p.grid.axis(i).is_discrete() ? 1 : 0;
+  ASSERT_GT(discrete, 0) << name;
+  int solved = 0;
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    SCOPED_TRACE(name + " " + dp::ToString(boundary));
+    dp::Options fast;
+    fast.boundary = boundary;
+    fast.store_cost_to_go = true;
+    dp::Options general = fast;
+    general.fast_paths = false;
+    dp::Options two = fast;
+    two.num_threads = 2;
+    two.min_pairs_per_thread = 0;
+    const dp::Solution a = dp::Solve(p, fast);
+    ExpectSameBytes(a, dp::Solve(p, general));
+    ExpectSameBytes(a, dp::Solve(p, two));
+    ExpectSameBytes(a, dp::Solve(Interpolated(p), fast));
+    // The level set solves them all; on these coarse grids the plain rule finds no way into the
+    // box for the series and power-split engine states (an infeasible status, compared too).
+    if (boundary == dp::Boundary::kLevelSet) EXPECT_TRUE(a.ok()) << a.message;
+    solved += a.ok() ? 1 : 0;
+  }
+  EXPECT_GE(solved, 1) << name;
+}
+
+}  // namespace
+
+TEST(DiscreteShiftProblems, ParallelHevEngineAndGearStates) {
+  pr::ParallelHevParams params;
+  params.engine_state = true;
+  params.start_fuel = 1e-3;
+  CheckProblem("parallel, engine",
+               pr::ParallelHevProblem(params).Build(models::BuiltinCycle("ece15"), {31, 7}));
+  params.gear_state = true;
+  params.gearbox.choice = "dp";
+  CheckProblem("parallel, engine and gear",
+               pr::ParallelHevProblem(params).Build(models::BuiltinCycle("ece15"), {31, 7}));
+}
+
+TEST(DiscreteShiftProblems, SeriesHevEngineState) {
+  pr::SeriesHevParams params;
+  params.engine_state = true;
+  CheckProblem("series, engine",
+               pr::SeriesHevProblem(params).Build(models::BuiltinCycle("ece15"), {31, 9}));
+}
+
+TEST(DiscreteShiftProblems, PowerSplitEngineState) {
+  pr::PowerSplitParams params;
+  params.engine_state = true;
+  CheckProblem("power split, engine",
+               pr::PowerSplitProblem(params).Build(models::BuiltinCycle("ece15"), {31, 5}));
+}
