@@ -194,12 +194,20 @@ class Problem:
         reads the values as stage.nodes, one array per value with one entry per pair. What depends
         on the state alone (a battery's OCV(SOC), R(SOC)) is then not recomputed for every input.
       num_node_values: how many arrays `nodes` returns.
+      increment: optional, for one-state models whose next state at a stage is x + increment(u)
+        whatever x (an SOC with a constant battery): increment(u, w, stage) -> (increment, cost)
+        or (increment, cost, feasible), arrays with one value per input combination of u (a list
+        of arrays, one per input), or None at a stage where the shift does not hold. The backward
+        sweep then calls it once per stage instead of calling `model` for every block of pairs.
+        It must give what `model` gives, with x_next = x + increment as that one addition: the
+        results are then the same to the last bit.
       bound_tolerance: absolute tolerance of state_bounds and final_box.
     """
 
     def __init__(self, model, states, inputs, num_stages=None, h=1.0, exogenous=None,
                  initial_state=None, final_box=None, terminal_cost=None, state_bounds=None,
-                 signals=(), inverse=None, bound_tolerance=1e-9, nodes=None, num_node_values=1):
+                 signals=(), inverse=None, bound_tolerance=1e-9, nodes=None, num_node_values=1,
+                 increment=None):
         if not callable(model):
             raise TypeError("model: expected a function model(x, u, w, stage)")
         self.model = model
@@ -244,6 +252,12 @@ class Problem:
         if nodes is not None and not callable(nodes):
             raise TypeError("nodes: expected a function nodes(x, w, stage)")
         self.nodes = nodes
+        if increment is not None and not callable(increment):
+            raise TypeError("increment: expected a function increment(u, w, stage)")
+        if increment is not None and len(self.states) != 1:
+            raise ValueError("increment: only for one-state models, got %d states"
+                             % len(self.states))
+        self.increment = increment
         self.num_node_values = int(num_node_values)
         if nodes is not None and self.num_node_values < 1:
             raise ValueError("num_node_values: expected >= 1, got %d" % self.num_node_values)
@@ -277,6 +291,8 @@ class Problem:
         p.set_model(self.model, self.inverse, terminal, self.signals, Stage, _exogenous_type(names))
         if self.nodes is not None:
             p.set_nodes(self.nodes, self.num_node_values)
+        if self.increment is not None:
+            p.set_increment(self.increment)
         if self.state_bounds is not None:
             lower, upper = self.state_bounds
             p.set_bounds(None if lower is None else np.asarray(lower, dtype=float),

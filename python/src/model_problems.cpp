@@ -190,6 +190,8 @@ void RegisterModelProblems(py::module_& m) {
              p.spec.stage_type = std::move(stage_type);
              p.spec.exogenous_type = std::move(exogenous_type);
            })
+      .def("set_increment",
+           [](ModelProblem& p, py::object increment) { p.spec.increment = std::move(increment); })
       .def("set_nodes",
            [](ModelProblem& p, py::object nodes, int num_node_values) {
              if (num_node_values < 1) throw py::value_error("num_node_values: expected >= 1");

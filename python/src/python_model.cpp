@@ -29,8 +29,8 @@ PythonModel::PythonModel(PythonModelSpec spec) : spec_(std::move(spec)) {
 PythonModel::~PythonModel() {
   if (!Py_IsInitialized()) {
     // At interpreter exit the objects are gone with it; releasing them would crash.
-    for (py::object* o : {&spec_.function, &spec_.inverse, &spec_.nodes, &spec_.terminal,
-                          &spec_.stage_type, &spec_.exogenous_type}) {
+    for (py::object* o : {&spec_.function, &spec_.inverse, &spec_.nodes, &spec_.increment,
+                          &spec_.terminal, &spec_.stage_type, &spec_.exogenous_type}) {
       o->release();
     }
     return;
@@ -39,6 +39,7 @@ PythonModel::~PythonModel() {
   spec_.function = py::object();
   spec_.inverse = py::object();
   spec_.nodes = py::object();
+  spec_.increment = py::object();
   spec_.terminal = py::object();
   spec_.stage_type = py::object();
   spec_.exogenous_type = py::object();
@@ -120,6 +121,35 @@ void PythonModel::PrepareNodes(const dp::Stage& stage, const dp::StateSet& state
     throw py::value_error(std::string(e.what()) + " (nodes, stage " + std::to_string(stage.k) +
                           ")");
   }
+}
+
+bool PythonModel::StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs, const double*,
+                                 double* increment, double* cost, uint8_t* feasible) const {
+  if (spec_.increment.is_none() || num_states() != 1) return false;
+  py::gil_scoped_acquire gil;
+  const int64_t n = inputs.size;
+  py::list u(static_cast<std::size_t>(num_inputs()));
+  for (int j = 0; j < num_inputs(); ++j) u[static_cast<std::size_t>(j)] = Copy(inputs.u[j], n);
+  py::object result = spec_.increment(u, Exogenous(stage), StageObject(stage, false, n, 1, n));
+  if (result.is_none()) return false;  // the shift does not hold at this stage
+  static const std::vector<std::string> kIncrementName = {"increment"};
+  std::fill_n(feasible, n, uint8_t{1});
+  OutputTargets t;
+  t.size = n;
+  t.stage = stage.k;
+  t.x_next = &increment;
+  t.cost = cost;
+  t.feasible = feasible;
+  t.state_names = &kIncrementName;
+  t.signal_names = &spec_.signal_names;
+  try {
+    StoreModelOutputs(result, t);
+  } catch (py::type_error& e) {
+    throw py::type_error(std::string(e.what()) + " (increment)");
+  } catch (py::value_error& e) {
+    throw py::value_error(std::string(e.what()) + " (increment)");
+  }
+  return true;
 }
 
 void PythonModel::TerminalCosts(const double* const* x, int64_t n, double* g) const {

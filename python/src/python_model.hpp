@@ -28,6 +28,12 @@ struct PythonModelSpec {
   // model reads them as stage.nodes, one array per value with one entry per pair.
   py::object nodes = py::none();
   int num_node_values = 0;
+  // Optional, for one-state models whose next state at a stage is x + increment(u) (an SOC with
+  // a constant battery; dp::Model::StateIncrement): increment(u, w, stage) -> (increment, cost[,
+  // feasible]) over the stage's input combinations (u a list of arrays, one per input), or None
+  // where the shift does not hold at that stage. The backward sweep then asks it once per stage
+  // instead of calling the model for every block of pairs.
+  py::object increment = py::none();
   // Optional terminal cost G(x) over arrays of final states, added to the cost of the last stage
   // at the continuous next state (vectorized, where the C++ interface takes one state per call).
   py::object terminal = py::none();
@@ -59,6 +65,9 @@ class PythonModel final : public dp::Model {
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
   bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
                     const double* x_next, double* const* x) const override;
+  bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
+                      const double* stage_values, double* increment, double* cost,
+                      uint8_t* feasible) const override;
 
   // G(x) at n final states (x[i][p] is state i of point p) into g, e.g. the terminal cost the
   // forward run's last stage included; 0 without a terminal function. Needs the GIL.
