@@ -189,12 +189,14 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
         const int64_t first = b * states_per_block;
         const int64_t count = std::min(states_per_block, points - first);
         const int64_t size = count * nu;
-        auto commit = [&](int64_t point, const NodeResult& r) {
-          const NodeResult ruled =
-              tables.ApplyRules(k, point, ws.node_values.data(), r, ws.minimizer.level());
+        auto commit_at = [&](int64_t point, const double* x, const NodeResult& r) {
+          const NodeResult ruled = tables.ApplyRules(k, point, x, r, ws.minimizer.level());
           const int flags = tables.Commit(k, point, ruled);
           feasible_points += (flags & StageTables::kFeasible) ? 1 : 0;
           input_points += (flags & StageTables::kHasInput) ? 1 : 0;
+        };
+        auto commit = [&](int64_t point, const NodeResult& r) {
+          commit_at(point, ws.node_values.data(), r);
         };
         if (shift && ws.minimizer.fast_path()) {
           for (int64_t s = 0; s < count; ++s) {
@@ -206,12 +208,10 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
           pairs += size;
           continue;
         }
-        if (nd_shifted) {
-          const auto continuous = static_cast<std::size_t>(nd_shift.continuous_state());
-          for (int64_t s = 0; s < count; ++s) {
-            stage_points.Values(k, first + s, ws.node_values.data());
-            commit(first + s, ws.minimizer.MinimizeNdShift(nd_shift, first + s,
-                                                           ws.node_values[continuous]));
+        if (nd_shifted) {  // the stage's points are the grid's nodes
+          for (int64_t node = first; node < first + count; ++node) {
+            commit_at(node, nd_shift.NodeValues(node),
+                      ws.minimizer.MinimizeNdShift(nd_shift, node, nd_shift.ContinuousValue(node)));
           }
           pairs += size;
           continue;

@@ -55,7 +55,8 @@ int64_t NdShift::Bytes(const Problem& problem, const Options& options) {
   const int64_t nu = problem.inputs.num_combinations();
   const int64_t per_input = Combinations(problem.grid) * Padded(nu) * (4 * 8 + 4);
   const int64_t cells = nodes * (options.boundary == Boundary::kLevelSet ? 4 : 2) * 8;
-  return per_input + cells + nodes * 4 + nu * (problem.grid.dims() * 8 + 9);
+  return per_input + cells + nodes * (4 + 8 * problem.grid.dims()) +
+         nu * (problem.grid.dims() * 8 + 9);
 }
 
 NdShift::NdShift(const Problem& problem, const Options& options) : problem_(problem) {
@@ -72,6 +73,8 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   padded_ = Padded(nu_);
   const int64_t nodes = grid.num_nodes();
   combination_of_node_.resize(static_cast<std::size_t>(nodes));
+  node_values_.resize(static_cast<std::size_t>(nodes * grid.dims()));
+  for (int64_t n = 0; n < nodes; ++n) grid.NodeValues(n, node_values_.data() + n * grid.dims());
   for (int64_t n = 0; n < nodes; ++n) {
     int64_t d = 0, weight = 1;
     for (int i : discrete_) {

@@ -41,7 +41,13 @@ class NdShift {
   }
 
   bool level_set() const { return level_set_; }
-  int continuous_state() const { return continuous_; }
+  // The state values of grid node `node` (all states), kept once per solve: the stage loop's
+  // rules read them for every node.
+  const double* NodeValues(int64_t node) const {
+    return node_values_.data() + node * problem_.grid.dims();
+  }
+  // The continuous state's value at grid node `node`.
+  double ContinuousValue(int64_t node) const { return NodeValues(node)[continuous_]; }
 
  private:
   NdShiftInputs InputsOf(int64_t node) const;
@@ -59,6 +65,7 @@ class NdShift {
   int64_t combinations_ = 0;   // of the discrete states' labels
   int64_t nu_ = 0, padded_ = 0;
   std::vector<int32_t> combination_of_node_;
+  std::vector<double> node_values_;  // [node][state]
   NdShiftKernelStage kernel_;
   std::vector<double> cells_;
   double* cells_begin_ = nullptr;  // 64-byte aligned, within cells_
