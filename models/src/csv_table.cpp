@@ -3,14 +3,19 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "dpem/models/data_error.hpp"
+#include "dpem/models/input_file.hpp"
 
 namespace dpem::models {
 
 namespace {
+
+// Bounds on what a table may hold, checked while reading, so that a huge file fails at once with
+// its line rather than after filling the memory (a row costs some 100 bytes held as strings).
+constexpr std::size_t kMaxRows = 1000000;
+constexpr std::size_t kMaxColumns = 1000;
 
 std::string Trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -51,11 +56,7 @@ std::vector<std::string> SplitRow(const std::string& line, const std::string& wh
 }  // namespace
 
 CsvTable CsvTable::Read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path.string() + ": cannot open the file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path.string());
+  return Parse(ReadInputFile(path), path.string());
 }
 
 CsvTable CsvTable::Parse(const std::string& text, const std::string& source) {
@@ -74,6 +75,10 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& source) {
     if (line.empty() || line[0] == '#') continue;
     const std::string where = source + ":" + std::to_string(line_number) + ": ";
     std::vector<std::string> cells = SplitRow(line, where);
+    if (cells.size() > kMaxColumns) {
+      throw DataError(where + std::to_string(cells.size()) + " cells, more than the " +
+                      std::to_string(kMaxColumns) + " columns a table may have");
+    }
     if (header) {
       for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].empty()) throw DataError(where + "header cell " + std::to_string(i + 1) + " is empty");
@@ -88,6 +93,10 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& source) {
     if (cells.size() != t.columns_.size()) {
       throw DataError(where + "expected " + std::to_string(t.columns_.size()) +
                       " cells as in the header, got " + std::to_string(cells.size()));
+    }
+    if (t.rows_.size() >= kMaxRows) {
+      throw DataError(where + "more than " + std::to_string(kMaxRows) +
+                      " data rows, the most a table may have");
     }
     t.rows_.push_back(std::move(cells));
     t.lines_.push_back(line_number);
@@ -127,7 +136,9 @@ double CsvTable::Number(int row, const std::string& column) const {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno == ERANGE) {
+  // ERANGE also flags underflow (1e-320 is a subnormal, 1e-400 rounds to 0): those are numbers.
+  const bool overflow = errno == ERANGE && std::abs(v) == HUGE_VAL;
+  if (end != s.c_str() + s.size() || overflow) {
     throw DataError(Where(row) + "column '" + column + "': expected a number, got '" + s + "'");
   }
   if (!std::isfinite(v)) {

@@ -27,6 +27,11 @@ Cycle::Cycle(std::string name, Array time, Array speed, Array grade, GearArray g
     throw DataError("cycle '" + name_ + "': at least two samples are needed, got " +
                     std::to_string(n));
   }
+  if (std::abs(time_(n - 1) - time_(0)) > kMaxCycleDuration) {
+    throw DataError("cycle '" + name_ + "': it lasts " + std::to_string(time_(n - 1) - time_(0)) +
+                    " s, more than the " + std::to_string(kMaxCycleDuration) +
+                    " s a cycle may last");
+  }
   if (speed_.size() != n) {
     throw DataError("cycle '" + name_ + "': " + std::to_string(n) + " times but " +
                     std::to_string(speed_.size()) + " speeds");
@@ -128,7 +133,13 @@ Cycle Cycle::Resampled(double h) const {
   }
   const double duration = Duration();
   // The small tolerance keeps the end sample when the duration is a multiple of h up to rounding.
-  const auto steps = static_cast<Eigen::Index>(std::floor(duration / h + 1e-9));
+  const double whole_steps = std::floor(duration / h + 1e-9);
+  if (!(whole_steps < kMaxCycleSamples)) {  // checked as a double: the cast would overflow
+    throw DataError("cycle '" + name_ + "': resampling its " + std::to_string(duration) +
+                    " s at a step of " + std::to_string(h) + " s gives more than " +
+                    std::to_string(static_cast<int64_t>(kMaxCycleSamples)) + " samples");
+  }
+  const auto steps = static_cast<Eigen::Index>(whole_steps);
   if (steps < 1) {
     throw DataError("cycle '" + name_ + "': the resampling step " + std::to_string(h) +
                     " s is longer than the cycle (" + std::to_string(duration) + " s)");

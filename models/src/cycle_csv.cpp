@@ -53,6 +53,11 @@ Cycle CycleFromTable(const CsvTable& table, const std::string& name) {
   GearArray gear(has_gear ? n : 0);
   for (int r = 0; r < n; ++r) {
     time(r) = table.Number(r, time_column);  // throws for text or a non-finite number
+    if (r > 0 && !(time(r) - time(0) <= kMaxCycleDuration)) {
+      throw DataError(At(table, r, time_column) + "time " + table.cell(r, table.Find(time_column)) +
+                      " s is more than " + std::to_string(static_cast<int64_t>(kMaxCycleDuration)) +
+                      " s after the first row's: a cycle may last at most that long");
+    }
     if (r > 0 && !(time(r) > time(r - 1))) {
       throw DataError(At(table, r, time_column) + "time " + table.cell(r, table.Find(time_column)) +
                       " s is not after the previous row's " +

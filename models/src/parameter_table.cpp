@@ -1,10 +1,10 @@
 #include "dpem/models/parameter_table.hpp"
 
-#include <fstream>
 #include <sstream>
 #include <utility>
 
 #include "dpem/models/data_error.hpp"
+#include "dpem/models/input_file.hpp"
 
 namespace dpem::models {
 
@@ -24,11 +24,7 @@ std::string LeadingFields(const std::string& line) {
 }  // namespace
 
 ParameterTable ParameterTable::Read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path.string() + ": cannot open the file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path.string());
+  return Parse(ReadInputFile(path), path.string());
 }
 
 ParameterTable ParameterTable::Parse(const std::string& text, const std::string& source) {

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "dpem/models/data_directory.hpp"
+#include "dpem/models/data_error.hpp"
+#include "dpem/models/input_file.hpp"
 
 namespace dpem::problems {
 
@@ -159,16 +160,24 @@ void ParameterSet::CheckValue(const Entry& e, const std::string& where) const {
   }
 }
 
+double ParameterSet::NumberValue(const std::string& key) const {
+  const Entry* e = Find(key);
+  if (e == nullptr || e->kind != Kind::kNumber) return std::nan("");
+  return *static_cast<const double*>(e->target);
+}
+
 void ParameterSet::Validate() const {
   for (const Entry& e : entries_) CheckValue(e, "");
 }
 
 void ParameterSet::LoadFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file.string() + ": cannot open the configuration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  LoadString(text.str(), file.string(), file.parent_path());
+  std::string text;
+  try {
+    text = models::ReadInputFile(file);
+  } catch (const models::DataError& e) {
+    throw ConfigError(std::string(e.what()) + " (the configuration file)");
+  }
+  LoadString(text, file.string(), file.parent_path());
 }
 
 void ParameterSet::LoadString(const std::string& text, const std::string& source,

@@ -19,6 +19,13 @@ namespace dpem::models {
 inline constexpr double kStandstillSpeed = 1e-3;
 
 // Speed unit factors to m/s.
+// The longest cycle dpem accepts (s): 11.6 days, far beyond any driving cycle, yet short enough
+// that its stages at any accepted time step can be counted, sized and checked against the memory
+// before anything is allocated.
+inline constexpr double kMaxCycleDuration = 1e6;
+// The most samples a resampled cycle may have (at 1e6 s, a step of 0.1 s).
+inline constexpr double kMaxCycleSamples = 1e7;
+
 inline constexpr double kKmhToMps = 1.0 / 3.6;
 inline constexpr double kMphToMps = 0.44704;  // 1 mile = 1609.344 m (exact)
 

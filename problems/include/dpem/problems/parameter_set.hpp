@@ -40,6 +40,8 @@ class ParameterSet {
                   const std::filesystem::path& base_dir = {});
   // Checks the present values against their ranges (after changes made in code).
   void Validate() const;
+  // The current value of a number parameter, NaN when no number parameter has this key.
+  double NumberValue(const std::string& key) const;
   // Every parameter with its current value, unit, range and description.
   std::string ToToml() const;
 

@@ -1,0 +1,19 @@
+// Reading an input file (cycle, component map, configuration) with its limits checked first: it
+// must be a regular file (not a folder, a device such as /dev/zero, or a pipe) and at most
+// kMaxInputFileBytes long, so that a wrong path never reads without end or fills the memory.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace dpem::models {
+
+// 16 MiB: a 10 Hz cycle of a whole day in CSV is about 20 MB less; a component map is kilobytes.
+inline constexpr int64_t kMaxInputFileBytes = int64_t{16} << 20;
+
+// The whole file. Throws DataError naming the path and what is wrong: missing, a folder, not a
+// regular file, longer than the limit, or unreadable.
+std::string ReadInputFile(const std::filesystem::path& path);
+
+}  // namespace dpem::models
