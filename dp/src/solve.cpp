@@ -1,5 +1,4 @@
 #include <omp.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +10,7 @@
 #include "detail/line_stage.hpp"
 #include "detail/minimization_form.hpp"
 #include "detail/optimal_controllers.hpp"
+#include "dpem/dp/available_memory.hpp"
 #include "dpem/dp/solver.hpp"
 
 namespace dpem::dp {
@@ -30,14 +30,6 @@ int ThreadCount(const Problem& problem, const Options& options) {
 
 bool StoresTables(const Options& options) {
   return options.store_cost_to_go || options.forward == ForwardMode::kReoptimize;
-}
-
-int64_t MemoryLimit(const Options& options) {
-  if (options.memory_limit_bytes > 0) return options.memory_limit_bytes;
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page = sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page <= 0) return INT64_MAX;
-  return static_cast<int64_t>(pages) * page / 4 * 3;
 }
 
 std::string GiB(int64_t bytes) {
@@ -175,7 +167,7 @@ Solution Solve(const Problem& problem, const Options& options) {
   const int threads = ThreadCount(problem, options);
   const bool store = StoresTables(options);
   const int64_t needed = EstimateSolveBytes(problem, options);
-  const int64_t limit = MemoryLimit(options);
+  const int64_t limit = MemoryLimitBytes(options.memory_limit_bytes);
   if (needed > limit) {
     sol.status = Status::kTooLarge;
     sol.message = "the tables and workspace need " + GiB(needed) + " (" +

@@ -1,12 +1,11 @@
 #include "dpem/sdp/sdp_problem.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "dpem/dp/available_memory.hpp"
 #include "dpem/dp/simulate.hpp"
 
 namespace dpem::sdp {
@@ -58,17 +57,6 @@ int64_t EstimateMdpBytes(int64_t num_states, int64_t num_inputs) {
   return num_states * (8 + num_inputs * per_action);
 }
 
-namespace {
-
-int64_t MemoryLimit(int64_t configured) {
-  if (configured > 0) return configured;
-  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGESIZE);
-  if (pages <= 0 || size <= 0) return int64_t{1} << 40;
-  return static_cast<int64_t>(pages) * size / 4 * 3;
-}
-
-}  // namespace
-
 SdpProblem BuildSdpProblem(dp::Problem stages, DriverModel driver, const SdpSettings& settings,
                            double default_soc_value, double default_soc_target) {
   const auto start = std::chrono::steady_clock::now();
@@ -102,7 +90,7 @@ SdpProblem BuildSdpProblem(dp::Problem stages, DriverModel driver, const SdpSett
   const int64_t n_inputs = sp.stages.inputs.num_combinations();
   const int64_t n_states = static_cast<int64_t>(n_nodes) * n_driver;
   const int64_t estimate = EstimateMdpBytes(n_states, n_inputs);
-  const int64_t limit = MemoryLimit(settings.memory_limit_bytes);
+  const int64_t limit = dp::MemoryLimitBytes(settings.memory_limit_bytes);
   if (estimate > limit) {
     std::ostringstream e;
     e << "the SDP of " << n_nodes << " SOC points x " << n_driver << " driver states x " << n_inputs

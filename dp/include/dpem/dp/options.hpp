@@ -93,8 +93,9 @@ struct Options {
   // max(1, block_pairs / inputs) so that a block's arrays stay in cache.
   int64_t block_pairs = 8192;
 
-  // Refuse a problem whose tables and workspace would need more bytes than this; 0 means three
-  // quarters of the machine's physical memory.
+  // Refuse a problem whose tables and workspace would need more bytes than this; 0 means the
+  // memory available when the solve starts (AvailableMemoryBytes: MemAvailable, lowered to the
+  // cgroup's limit), not the machine's total, much of which other processes may hold.
   int64_t memory_limit_bytes = 0;
 
   // Treatment of the final-state constraint: none, the boundary line (one state only; a problem

@@ -48,7 +48,8 @@ struct SdpSettings {
   // has positive probability, and +inf would spread to every state), while making the policy
   // keep away from such states.
   double infeasible_cost = 1.0;
-  // Refuse an MDP whose tables would need more bytes than this; 0: three quarters of the memory.
+  // Refuse an MDP whose tables would need more bytes than this; 0: the memory available now
+  // (dp::AvailableMemoryBytes).
   int64_t memory_limit_bytes = 0;
 
   std::string Validate() const;
