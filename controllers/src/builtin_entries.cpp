@@ -55,7 +55,9 @@ Factor ShootOrTake(const ControllerContext& c, bool shoot, double given,
                    const FactorController& make, PreparedController& p) {
   if (!shoot) return {given, Format("s = %.4f (given, not shot)", given)};
   const auto start = std::chrono::steady_clock::now();
-  const ShootingResult r = ShootFinalSoc(*c.dp_problem, c.plant, make, c.parameters.shooting);
+  ShootingOptions options = c.parameters.shooting;
+  options.before_run = c.check_interrupt;
+  const ShootingResult r = ShootFinalSoc(*c.dp_problem, c.plant, make, options);
   p.setup_seconds = Seconds(start);
   p.setup_pairs_evaluated = r.pairs_evaluated;
   p.details["shooting"] = ShootingJson(r);

@@ -66,6 +66,7 @@ ShootingResult ShootFinalSoc(const dp::Problem& problem, const Plant& plant,
 
   // Returns the final SOC minus the window's lower edge, and whether the run hit the window.
   auto shoot = [&](double s) {
+    if (options.before_run) options.before_run();
     std::unique_ptr<dp::Controller> c = make(s);
     dp::SimulationResult r = dp::Simulate(problem, *c);
     if (r.status == dp::Status::kInvalidInput) throw std::invalid_argument(r.message);

@@ -128,8 +128,9 @@ py::tuple CompareBuiltin(const BuiltinProblem& bp, const models::Cycle& cycle, i
   {
     py::gil_scoped_release release;
     try {
-      const ctl::ControllerContext context =
+      ctl::ControllerContext context =
           ctl::MakeContext(problem, cycle, *dp_problem, options, config.parameters);
+      context.check_interrupt = CheckPythonSignals;
       comparison = ctl::Compare(context, names, registry, compare_options);
     } catch (const std::invalid_argument& e) {
       invalid = e.what();

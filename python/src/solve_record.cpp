@@ -6,11 +6,17 @@ namespace dpem::python {
 
 namespace py = pybind11;
 
+void CheckPythonSignals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 std::function<void(int, int)> PythonProgress(py::handle callback) {
   return [callback](int done, int total) {
+    CheckPythonSignals();
+    if (callback.is_none()) return;
     py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!callback.is_none()) callback(done, total);
+    callback(done, total);
   };
 }
 

@@ -42,6 +42,10 @@ struct SolveRecord {
 // are made without the GIL, where a reference count must not change; it must outlive the solve.
 std::function<void(int, int)> PythonProgress(pybind11::handle callback);
 
+// Takes the GIL and turns a pending KeyboardInterrupt into an exception; for the shooting loops of
+// ECMS and PMP (ControllerContext::check_interrupt), which run without the GIL.
+void CheckPythonSignals();
+
 // Runs dp::Solve with the GIL released (the model takes it back per call), turns
 // KeyboardInterrupt into an abort between stages, and raises for bad input (ValueError) or a
 // problem too large (MemoryError). A Python exception raised inside the model propagates as it

@@ -33,6 +33,9 @@ struct ControllerContext {
   Plant plant;                                           // MakePlant(problem, dp_problem)
   dp::Options dp_options;           // for DP and DP-based controllers (the problem's defaults)
   ControllerParameters parameters;  // every built-in controller's parameters
+  // Called between the runs of a preparation (the shooting of ECMS and PMP); may throw to stop
+  // it, as the command line does for SIGINT and Python for Ctrl-C. Empty: not called.
+  std::function<void()> check_interrupt;
 };
 
 // A controller ready to run, and what preparing it cost and found.

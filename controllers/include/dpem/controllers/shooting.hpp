@@ -31,6 +31,9 @@ struct ShootingOptions {
   double factor_tolerance = 1e-6;
   // At most this many simulations in all, >= 2.
   int max_iterations = 60;
+  // Called before every simulation; may throw to stop the shooting (a pending Ctrl-C or signal:
+  // the command line and Python stop there rather than after all runs). Empty: not called.
+  std::function<void()> before_run;
 
   // Describes the first bad field by name, or returns "".
   std::string Validate() const;
