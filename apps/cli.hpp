@@ -13,7 +13,15 @@
 
 namespace dpem::cli {
 
-enum ExitCode { kOptimal = 0, kFailure = 1, kBadInput = 2, kInfeasible = 3 };
+// 128 + the signal when SIGINT (130) or SIGTERM (143) stopped the run (interrupt.hpp).
+enum ExitCode {
+  kOptimal = 0,
+  kFailure = 1,
+  kBadInput = 2,
+  kInfeasible = 3,
+  kOutOfMemory = 4,  // the estimate is above the memory limit, or an allocation failed
+  kOutBusy = 5,      // another dpem run is writing the same --out folder
+};
 
 // Bad input on the command line or in a file it names: exit code 2 with the message.
 class UsageError : public std::runtime_error {
@@ -34,6 +42,7 @@ struct SolveFlags {
   int exact_final_stages = -1;  // -1 = the default
   int threads = 0;
   std::string out;
+  std::string max_memory;  // "" = the memory available when the run starts
   double auto_grid = 0.0;  // > 0: refine the grids until the cost changes by less than this
   bool quiet = false;
 };

@@ -9,8 +9,6 @@
 namespace dpem::cli {
 
 int RunSolve(const SolveFlags& flags);
-// Writes a result file atomically; a failure is bad input (the --out folder).
-void WriteResults(const std::filesystem::path& file, const std::string& content);
 int RunCompare(const CompareFlags& flags);
 int RunControllers();
 int RunCycles();

@@ -1,5 +1,6 @@
 // `dpem compare`: DP and the causal controllers on one problem and cycle, side by side.
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -7,7 +8,10 @@
 #include "commands.hpp"
 #include "dpem/controllers/compare.hpp"
 #include "dpem/problems/output.hpp"
+#include "interrupt.hpp"
+#include "memory_budget.hpp"
 #include "plots.hpp"
+#include "result_folder.hpp"
 
 #ifdef DPEM_HAVE_SDP
 #include "dpem/sdp/compare_entry.hpp"
@@ -32,27 +36,36 @@ ctl::ControllerParameters LoadControllerParameters(const std::string& file) {
   return p;
 }
 
-void WriteComparison(const std::filesystem::path& dir, const ctl::Comparison& c,
+void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
                      const problems::PowertrainProblem& problem, const models::Cycle& cycle,
                      bool plots, bool quiet) {
-  WriteResults(dir / "summary.json", c.ToJson().dump(2) + "\n");
+  out.Write("summary.json", c.ToJson().dump(2) + "\n");
   int trajectories = 0;
   for (const ctl::ComparedController& cc : c.controllers) {
     if (!cc.completed()) continue;
-    WriteResults(dir / ("trajectory_" + cc.name + ".csv"),
-                 problems::TrajectoryCsv(cycle, cc.trajectory));
+    out.Write("trajectory_" + cc.name + ".csv", problems::TrajectoryCsv(cycle, cc.trajectory));
     ++trajectories;
   }
   const problems::EngineEfficiencyMap map = problem.EngineMap();
-  if (!map.empty()) WriteResults(dir / "engine_map.csv", map.ToCsv());
+  if (!map.empty()) out.Write("engine_map.csv", map.ToCsv());
+  std::string plot_line;
+  if (plots) {
+    ThrowIfInterrupted("writing the results");
+    plot_line = RunPlotScript(out.staging());
+  }
+  ThrowIfInterrupted("writing the results");
+  out.Commit();
   if (!quiet) {
-    std::printf("wrote %s, %d trajectory CSVs%s\n", (dir / "summary.json").c_str(), trajectories,
-                map.empty() ? "" : " and engine_map.csv");
+    std::printf("wrote %s, %d trajectory CSVs%s\n", (out.out() / "summary.json").c_str(),
+                trajectories, map.empty() ? "" : " and engine_map.csv");
   }
   if (!plots) return;
-  const std::string line = RunPlotScript(dir);
-  if (!quiet || line.rfind("wrote", 0) != 0)
-    std::fprintf(quiet ? stderr : stdout, "%s\n", line.c_str());
+  // The script was given the staging folder; name the folder the plots ended up in.
+  const std::string staged = out.staging().string();
+  const std::size_t at = plot_line.find(staged);
+  if (at != std::string::npos) plot_line.replace(at, staged.size(), out.out().string());
+  if (!quiet || plot_line.rfind("wrote", 0) != 0)
+    std::fprintf(quiet ? stderr : stdout, "%s\n", plot_line.c_str());
 }
 
 // The built-in controllers, and the stochastic DP trained on --train-cycles when SuiteSparse was
@@ -87,20 +100,31 @@ int RunCompare(const CompareFlags& flags) {
     if (!bad.empty()) throw UsageError("--controllers: " + bad);
   }
   const ctl::ControllerParameters parameters = LoadControllerParameters(flags.controller_config);
+  dp::Options options = MakeOptions(*problem, f);
+  MemoryBudget budget(f.max_memory);
+  budget.CheckBeforeBuild(*problem, cycle, f, options);
+  std::optional<ResultFolder> out;
+  if (!f.out.empty()) out.emplace(f.out, "compare");
   const problems::GridSettings grids{f.state_points, f.input_points};
   const dp::Problem dp_problem = BuildOrThrow(*problem, cycle, grids);
-  dp::Options options = MakeOptions(*problem, f);
+  ThrowIfInterrupted("building the problem");
+  options.memory_limit_bytes = budget.limit();
   {
     const std::string bad = options.Validate();
     if (!bad.empty()) throw UsageError(bad);
   }
+  budget.CheckRun(dp_problem, options, static_cast<int>(names.size()));
   Progress progress(!f.quiet);
-  options.progress = [&progress](int done, int total) { progress.Update(done, total); };
+  options.progress = [&progress](int done, int total) {
+    progress.Update(done, total);
+    CheckSweep(done, total);
+  };
 
   ctl::Comparison comparison;
   try {
-    const ctl::ControllerContext context =
+    ctl::ControllerContext context =
         ctl::MakeContext(*problem, cycle, dp_problem, options, parameters);
+    context.check_interrupt = [] { ThrowIfInterrupted("the shooting of a controller's factor"); };
     ctl::CompareOptions compare_options;
     compare_options.soc_valuation =
         flags.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp;
@@ -110,15 +134,16 @@ int RunCompare(const CompareFlags& flags) {
   }
   progress.Finish();
   for (const ctl::ComparedController& c : comparison.controllers) {
-    if (c.summary.status == dp::Status::kInvalidInput ||
-        c.summary.status == dp::Status::kTooLarge) {
+    if (c.summary.status == dp::Status::kTooLarge) {
+      throw OutOfMemory(c.name + ": " + c.summary.message);
+    }
+    if (c.summary.status == dp::Status::kInvalidInput) {
       throw UsageError(c.name + ": " + c.summary.message);
     }
   }
   if (!f.quiet) std::fputs(comparison.Table().c_str(), stdout);
-  if (!f.out.empty()) {
-    WriteComparison(f.out, comparison, *problem, cycle, !flags.no_plots, f.quiet);
-  }
+  ThrowIfInterrupted("the comparison");
+  if (out) WriteComparison(*out, comparison, *problem, cycle, !flags.no_plots, f.quiet);
   if (!comparison.AllCompleted()) {
     std::fflush(stdout);
     for (const ctl::ComparedController& c : comparison.controllers) {

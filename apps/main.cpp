@@ -7,6 +7,9 @@
 #include "commands.hpp"
 #include "dpem/dp/openmp_wait.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
+#include "interrupt.hpp"
+#include "memory_budget.hpp"
+#include "result_folder.hpp"
 #include "sdp_command.hpp"
 
 namespace {
@@ -35,6 +38,8 @@ void AddProblemFlags(CLI::App* cmd, dpem::cli::SolveFlags& f) {
                   "that the run lands in the final box whenever some input sequence does")
       ->check(CLI::Range(0, 3));
   cmd->add_option("--threads", f.threads, "threads (0: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--max-memory", f.max_memory,
+                  "refuse a run estimated to need more (512M, 4G; default: the memory available)");
   cmd->add_flag("--quiet,-q", f.quiet, "print nothing but errors");
 }
 
@@ -109,6 +114,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kOptimal : kBadInput;
   }
 
+  InstallInterruptHandlers();
   try {
     if (solve->parsed()) return RunSolve(solve_flags);
     if (compare->parsed()) return RunCompare(compare_flags);
@@ -119,6 +125,19 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "dpem: error: %s\n", e.what());
     return kBadInput;
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "dpem: %s; nothing was written, earlier results are kept\n", e.what());
+    return e.exit_code();
+  } catch (const OutOfMemory& e) {
+    std::fprintf(stderr, "dpem: out of memory: %s\n", e.what());
+    return kOutOfMemory;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "dpem: out of memory: an allocation failed; %s\n",
+                 MemoryBudget::LastEstimate().c_str());
+    return kOutOfMemory;
+  } catch (const OutFolderBusy& e) {
+    std::fprintf(stderr, "dpem: error: %s\n", e.what());
+    return kOutBusy;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dpem: internal error: %s\n", e.what());
     return kFailure;

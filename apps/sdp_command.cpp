@@ -1,6 +1,7 @@
 #include "sdp_command.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -15,7 +16,10 @@
 #include "dpem/problems/parallel_hev.hpp"
 #include "dpem/problems/summary.hpp"
 #include "dpem/sdp.hpp"
+#include "interrupt.hpp"
+#include "memory_budget.hpp"
 #include "report.hpp"
+#include "result_folder.hpp"
 #endif
 
 namespace dpem::cli {
@@ -152,21 +156,27 @@ int RunSdp(const SdpFlags& f) {
   if (training.empty()) throw UsageError("--train-cycles: no cycle given");
 
   sdp::SdpTrainOptions options = TrainOptions(f);
-  // Value iteration prints every 100th sweep, policy iteration every iteration.
-  if (!f.quiet) {
-    options.solver.callback = [](const sdp::IterationRecord& r) {
-      if (r.linear_iterations > 0) {
-        std::fprintf(
-            stderr,
-            "  policy iteration %3d: %7lld actions changed, |dJ| %.3e, residual %.1e, %.2f s\n",
-            r.iteration, static_cast<long long>(r.policy_changes), r.change, r.linear_residual,
-            r.seconds);
-      } else if (r.iteration % 100 == 0) {
-        std::fprintf(stderr, "  value iteration %6d: bound width %.3e, %.2f s\n", r.iteration,
-                     r.upper - r.lower, r.seconds);
-      }
-    };
-  }
+  std::optional<ResultFolder> out;
+  if (!f.out.empty()) out.emplace(f.out, "sdp");
+  // Value iteration prints every 100th sweep, policy iteration every iteration; each checks for
+  // a signal.
+  const bool quiet = f.quiet;
+  options.solver.callback = [quiet](const sdp::IterationRecord& r) {
+    if (PendingSignal() != 0) {
+      ThrowIfInterrupted("the stochastic DP's iteration " + std::to_string(r.iteration));
+    }
+    if (quiet) return;
+    if (r.linear_iterations > 0) {
+      std::fprintf(
+          stderr,
+          "  policy iteration %3d: %7lld actions changed, |dJ| %.3e, residual %.1e, %.2f s\n",
+          r.iteration, static_cast<long long>(r.policy_changes), r.change, r.linear_residual,
+          r.seconds);
+    } else if (r.iteration % 100 == 0) {
+      std::fprintf(stderr, "  value iteration %6d: bound width %.3e, %.2f s\n", r.iteration,
+                   r.upper - r.lower, r.seconds);
+    }
+  };
   sdp::SdpResult result;
   try {
     result = sdp::TrainSdp(*hev, training, options);
@@ -177,10 +187,10 @@ int RunSdp(const SdpFlags& f) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   } catch (const std::length_error& e) {
-    throw UsageError(e.what());
+    throw OutOfMemory(e.what());
   }
-  if (result.solution.status == sdp::Status::kInvalidInput ||
-      result.solution.status == sdp::Status::kTooLarge) {
+  if (result.solution.status == sdp::Status::kTooLarge) throw OutOfMemory(result.solution.message);
+  if (result.solution.status == sdp::Status::kInvalidInput) {
     throw UsageError(result.solution.message);
   }
   if (!f.quiet) std::printf("%s\n", result.BriefReport().c_str());
@@ -207,11 +217,10 @@ int RunSdp(const SdpFlags& f) {
                     {"table_fallbacks", controller.table_fallbacks()},
                     {"training_cycles", result.training_cycles}};
     extra["evaluation"] = j;
-    if (!f.out.empty()) {
-      WriteResults(std::filesystem::path(f.out) / "summary.json", j.dump(2) + "\n");
+    if (out) {
+      out->Write("summary.json", j.dump(2) + "\n");
       if (run.status == dp::Status::kOptimal) {
-        WriteResults(std::filesystem::path(f.out) / "trajectory.csv",
-                     problems::TrajectoryCsv(cycle, run.trajectory));
+        out->Write("trajectory.csv", problems::TrajectoryCsv(cycle, run.trajectory));
       }
     }
     if (run.status != dp::Status::kOptimal) {
@@ -220,12 +229,14 @@ int RunSdp(const SdpFlags& f) {
       code = kInfeasible;
     }
   }
-  if (!f.out.empty() && result.policy) {
+  if (out && result.policy) {
     try {
-      sdp::WriteSdpFiles(f.out, result, extra);
+      sdp::WriteSdpFiles(out->staging(), result, extra);
     } catch (const std::exception& e) {
-      throw UsageError(std::string("--out: ") + e.what());
+      throw UsageError("--out " + f.out + ": " + e.what() + "; the previous result is kept");
     }
+    ThrowIfInterrupted("writing the results");
+    out->Commit();
     if (!f.quiet) std::printf("wrote the policy and its statistics to %s\n", f.out.c_str());
   }
   if (!result.ok()) std::fprintf(stderr, "dpem: sdp: %s\n", result.solution.BriefReport().c_str());

@@ -1,32 +1,35 @@
 #include <cstdio>
+#include <optional>
 
 #include "commands.hpp"
 #include "dpem/dp/auto_grid.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
+#include "interrupt.hpp"
+#include "memory_budget.hpp"
 #include "report.hpp"
+#include "result_folder.hpp"
 
 namespace dpem::cli {
-
-void WriteResults(const std::filesystem::path& file, const std::string& content) {
-  try {
-    problems::WriteFileAtomically(file, content);
-  } catch (const std::exception& e) {
-    throw UsageError(std::string("--out: ") + e.what());
-  }
-}
 
 int RunSolve(const SolveFlags& flags) {
   const models::Cycle cycle = LoadCycle(flags.cycle);
   std::unique_ptr<problems::PowertrainProblem> problem = LoadProblem(flags);
+  dp::Options options = MakeOptions(*problem, flags);
+  MemoryBudget budget(flags.max_memory);
+  budget.CheckBeforeBuild(*problem, cycle, flags, options);
+  std::optional<ResultFolder> out;
+  if (!flags.out.empty()) out.emplace(flags.out, "solve");
   problems::GridSettings grids{flags.state_points, flags.input_points};
   dp::Problem dp_problem = BuildOrThrow(*problem, cycle, grids);
-  dp::Options options = MakeOptions(*problem, flags);
+  ThrowIfInterrupted("building the problem");
+  options.memory_limit_bytes = budget.limit();
   {
     const std::string bad = options.Validate();
     if (!bad.empty()) throw UsageError(bad);
   }
+  budget.CheckRun(dp_problem, options, 1);
 
   dp::Solution solution;
   std::string refinement_report;
@@ -36,6 +39,7 @@ int RunSolve(const SolveFlags& flags) {
     r.initial_state_points = flags.state_points > 0 ? flags.state_points : 26;
     r.initial_input_points = flags.input_points > 0 ? flags.input_points : 11;
     r.solver = options;
+    r.solver.progress = CheckSweep;
     dp::RefinementResult result = dp::RefineGrid(
         [&](int state_points, int input_points) {
           return BuildOrThrow(*problem, cycle, {state_points, input_points});
@@ -60,27 +64,35 @@ int RunSolve(const SolveFlags& flags) {
     if (!flags.quiet) std::printf("automatic grid refinement\n%s\n", refinement_report.c_str());
   } else {
     Progress progress(!flags.quiet);
-    options.progress = [&progress](int done, int total) { progress.Update(done, total); };
+    options.progress = [&progress](int done, int total) {
+      progress.Update(done, total);
+      CheckSweep(done, total);
+    };
     solution = dp::Solve(dp_problem, options);
     progress.Finish();
   }
 
-  if (solution.status == dp::Status::kInvalidInput || solution.status == dp::Status::kTooLarge) {
-    throw UsageError(solution.message);
-  }
+  if (solution.status == dp::Status::kTooLarge) throw OutOfMemory(solution.message);
+  if (solution.status == dp::Status::kInvalidInput) throw UsageError(solution.message);
+  ThrowIfInterrupted("the forward run");
   const problems::Summary summary =
       problems::SummarizeSolution(*problem, cycle, dp_problem, solution, grids);
   if (!flags.quiet) std::fputs(FormatSummary(summary).c_str(), stdout);
-  if (!flags.out.empty()) {
-    const std::filesystem::path dir(flags.out);
+  if (out) {
     nlohmann::json j = summary.ToJson();
     j["options"]["boundary"] = dp::ToString(options.boundary);
     if (!refinement_report.empty()) j["options"]["auto_grid_tolerance"] = flags.auto_grid;
-    WriteResults(dir / "summary.json", j.dump(2) + "\n");
-    if (dp::HasTrajectory(solution.status)) {
-      WriteResults(dir / "trajectory.csv", problems::TrajectoryCsv(cycle, solution.trajectory));
+    out->Write("summary.json", j.dump(2) + "\n");
+    const bool trajectory = dp::HasTrajectory(solution.status);
+    if (trajectory) {
+      out->Write("trajectory.csv", problems::TrajectoryCsv(cycle, solution.trajectory));
     }
-    if (!flags.quiet) std::printf("wrote %s and trajectory.csv\n", (dir / "summary.json").c_str());
+    ThrowIfInterrupted("writing the results");
+    out->Commit();
+    if (!flags.quiet) {
+      std::printf("wrote %s%s\n", (out->out() / "summary.json").c_str(),
+                  trajectory ? " and trajectory.csv" : " (no trajectory: the run is infeasible)");
+    }
   }
   if (solution.status == dp::Status::kInfeasible) {
     std::fprintf(stderr, "dpem: infeasible: %s\n", solution.message.c_str());

@@ -32,7 +32,8 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& c
   }
   std::filesystem::rename(temp, path, ec);
   if (ec) {
-    std::filesystem::remove(temp, ec);
+    std::error_code ignored;  // the rename's error is the one to report
+    std::filesystem::remove(temp, ignored);
     throw std::runtime_error(path.string() + ": cannot replace the file: " + ec.message());
   }
 }
