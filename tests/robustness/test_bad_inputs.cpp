@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,9 @@ struct BadInput {
   int exit_code;
   std::vector<std::string> words;  // each must appear in the output
 };
+
+// gtest shows a case by its name (not its bytes) in test lists.
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
 
 const std::string kFast = " --state-points 26 --input-points 11 --threads 1 --quiet";
 const std::string kCsv = "solve parallel --cycle {dir}/c.csv" + kFast + " --out {out}";

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -61,7 +63,24 @@ class ResultFolder : public ::testing::Test {
   std::string Solve(const std::string& extra = "") const {
     return "solve parallel --cycle ece15" + kFast + " --out " + out_.string() + " " + extra;
   }
-  fs::path dir_, out_;
+  // An earlier result in out_ (kept in before_), and a long run on it, returned once its staging
+  // folder exists (it appears before the problem is built; the sweep starts soon after).
+  std::unique_ptr<BackgroundRun> StartLongRun() {
+    dpem::testing::WriteEarlierResult(out_);
+    before_ = FolderContents(out_);
+    auto run = std::make_unique<BackgroundRun>(kLong + " --out " + out_.string(), dir_ / "log");
+    staging_ = dir_ / (".out.tmp." + std::to_string(run->pid()));
+    started_ = dpem::testing::WaitUntil(*run, [&] { return fs::exists(staging_); });
+    return run;
+  }
+  // After a run that must not have changed the result: out_ as before, nothing left beside it.
+  void ExpectUntouched() const {
+    EXPECT_EQ(FolderContents(out_), before_);
+    EXPECT_EQ(Beside(), (std::set<std::string>{"out", ".out.lock"}));
+  }
+  fs::path dir_, out_, staging_;
+  std::map<std::string, std::string> before_;
+  bool started_ = false;
 };
 
 const std::set<std::string> kSolveFiles = {"manifest.json", "summary.json", "trajectory.csv"};
@@ -124,7 +143,7 @@ TEST_F(ResultFolder, AFolderWithAForeignSubfolderIsRefused) {
 
 TEST_F(ResultFolder, AFailedWriteKeepsThePreviousResult) {
   dpem::testing::WriteEarlierResult(out_);
-  const auto before = FolderContents(out_);
+  before_ = FolderContents(out_);
   // A file size limit of a few KiB: summary.json fits, the trajectory does not.
   const std::string command =
       "sh -c 'ulimit -f 8; exec " + std::string(DPEM_BINARY) + " " + Solve() + "' 2>&1";
@@ -137,71 +156,55 @@ TEST_F(ResultFolder, AFailedWriteKeepsThePreviousResult) {
   EXPECT_NE(text.find("cannot write trajectory.csv: File too large; the previous result is kept"),
             std::string::npos)
       << text;
-  EXPECT_EQ(FolderContents(out_), before);
-  EXPECT_EQ(Beside(), (std::set<std::string>{"out", ".out.lock"}));
+  ExpectUntouched();
 }
 
 TEST_F(ResultFolder, SigintStopsTheSweepAndKeepsThePreviousResult) {
-  dpem::testing::WriteEarlierResult(out_);
-  const auto before = FolderContents(out_);
-  BackgroundRun run(kLong + " --out " + out_.string(), dir_ / "log");
-  // The staging folder appears before the problem is built; the sweep starts soon after.
-  ASSERT_TRUE(dpem::testing::WaitUntil(
-      run, [&] { return fs::exists(dir_ / (".out.tmp." + std::to_string(run.pid()))); }));
+  auto run = StartLongRun();
+  ASSERT_TRUE(started_) << run->Output();
   ::usleep(800000);
-  run.Signal(SIGINT);
-  EXPECT_EQ(run.Wait(), 130) << run.Output();
-  EXPECT_NE(run.Output().find("dpem: interrupted by SIGINT during the backward sweep, after "),
+  run->Signal(SIGINT);
+  EXPECT_EQ(run->Wait(), 130) << run->Output();
+  EXPECT_NE(run->Output().find("dpem: interrupted by SIGINT during the backward sweep, after "),
             std::string::npos)
-      << run.Output();
-  EXPECT_NE(run.Output().find("nothing was written, earlier results are kept"), std::string::npos);
-  EXPECT_EQ(FolderContents(out_), before);
-  EXPECT_EQ(Beside(), (std::set<std::string>{"out", ".out.lock"}));
+      << run->Output();
+  EXPECT_NE(run->Output().find("nothing was written, earlier results are kept"), std::string::npos);
+  ExpectUntouched();
 }
 
 TEST_F(ResultFolder, SigtermExitsWith143AndKeepsThePreviousResult) {
-  dpem::testing::WriteEarlierResult(out_);
-  const auto before = FolderContents(out_);
-  BackgroundRun run(kLong + " --out " + out_.string(), dir_ / "log");
-  ASSERT_TRUE(dpem::testing::WaitUntil(
-      run, [&] { return fs::exists(dir_ / (".out.tmp." + std::to_string(run.pid()))); }));
-  run.Signal(SIGTERM);
-  EXPECT_EQ(run.Wait(), 143) << run.Output();
-  EXPECT_NE(run.Output().find("dpem: interrupted by SIGTERM during "), std::string::npos)
-      << run.Output();
-  EXPECT_EQ(FolderContents(out_), before);
-  EXPECT_EQ(Beside(), (std::set<std::string>{"out", ".out.lock"}));
+  auto run = StartLongRun();
+  ASSERT_TRUE(started_) << run->Output();
+  run->Signal(SIGTERM);
+  EXPECT_EQ(run->Wait(), 143) << run->Output();
+  EXPECT_NE(run->Output().find("dpem: interrupted by SIGTERM during "), std::string::npos)
+      << run->Output();
+  ExpectUntouched();
 }
 
 TEST_F(ResultFolder, ASecondRunOnTheSameFolderStopsWithAClearMessage) {
-  dpem::testing::WriteEarlierResult(out_);
-  const auto before = FolderContents(out_);
-  BackgroundRun first(kLong + " --out " + out_.string(), dir_ / "log");
-  ASSERT_TRUE(dpem::testing::WaitUntil(
-      first, [&] { return fs::exists(dir_ / (".out.tmp." + std::to_string(first.pid()))); }));
+  auto first = StartLongRun();
+  ASSERT_TRUE(started_) << first->Output();
   const auto second = Dpem(Solve());
   EXPECT_EQ(second.exit_code, 5) << second.out;
-  EXPECT_NE(second.out.find("another dpem run (pid " + std::to_string(first.pid()) +
+  EXPECT_NE(second.out.find("another dpem run (pid " + std::to_string(first->pid()) +
                             ") is writing this folder"),
             std::string::npos)
       << second.out;
-  first.Signal(SIGTERM);
-  EXPECT_EQ(first.Wait(), 143);
-  EXPECT_EQ(FolderContents(out_), before);
+  first->Signal(SIGTERM);
+  EXPECT_EQ(first->Wait(), 143);
+  ExpectUntouched();
 }
 
 TEST_F(ResultFolder, AKilledRunLeavesThePreviousResultAndTheNextRunCleansUp) {
-  dpem::testing::WriteEarlierResult(out_);
-  const auto before = FolderContents(out_);
-  BackgroundRun run(kLong + " --out " + out_.string(), dir_ / "log");
-  const fs::path staging = dir_ / (".out.tmp." + std::to_string(run.pid()));
-  ASSERT_TRUE(dpem::testing::WaitUntil(run, [&] { return fs::exists(staging); }));
-  run.Signal(SIGKILL);
-  EXPECT_EQ(run.Wait(), 128 + SIGKILL);
-  EXPECT_EQ(FolderContents(out_), before);
-  EXPECT_TRUE(fs::exists(staging));
+  auto run = StartLongRun();
+  ASSERT_TRUE(started_) << run->Output();
+  run->Signal(SIGKILL);
+  EXPECT_EQ(run->Wait(), 128 + SIGKILL);
+  EXPECT_EQ(FolderContents(out_), before_);
+  EXPECT_TRUE(fs::exists(staging_));
   ASSERT_EQ(Dpem(Solve()).exit_code, 0);
-  EXPECT_FALSE(fs::exists(staging));
+  EXPECT_FALSE(fs::exists(staging_));
   EXPECT_EQ(Names(FolderContents(out_)), kSolveFiles);
   EXPECT_EQ(Beside(), (std::set<std::string>{"out", ".out.lock"}));
 }
