@@ -11,6 +11,7 @@ option(DPEM_NATIVE "Compile for the build machine's CPU (-march=native); binarie
 option(DPEM_BUILD_TESTS "Build the tests" ON)
 option(DPEM_BUILD_EXAMPLES "Build the examples" ON)
 option(DPEM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(DPEM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; the fuzz preset)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,6 +36,10 @@ endif()
 if(DPEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DPEM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(DPEM_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt")

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libgraphblas-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
+  clang-14 libclang-rt-14-dev libomp-14-dev
   python3 python3-dev pybind11-dev python3-numpy python3-matplotlib python3-pytest
 )
 
