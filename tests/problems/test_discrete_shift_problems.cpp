@@ -68,7 +68,9 @@ void CheckProblem(const std::string& name, const dp::Problem& p) {
     ExpectSameBytes(a, dp::Solve(Interpolated(p), fast));
     // The level set solves them all; on these coarse grids the plain rule finds no way into the
     // box for the series and power-split engine states (an infeasible status, compared too).
-    if (boundary == dp::Boundary::kLevelSet) EXPECT_TRUE(a.ok()) << a.message;
+    if (boundary == dp::Boundary::kLevelSet) {
+      EXPECT_TRUE(a.ok()) << a.message;
+    }
     solved += a.ok() ? 1 : 0;
   }
   EXPECT_GE(solved, 1) << name;
