@@ -45,4 +45,21 @@ inline void ExpectBitwise(const Solution& a, const Solution& b) {
                         static_cast<std::size_t>(a.trajectory.inputs.size())));
 }
 
+// A fast path is held to the general code (fast_paths = false) and to two threads over several
+// blocks per stage: solves `problem` with `fast` (one thread) and expects the other two to give
+// the same bytes. Returns the fast solve.
+inline Solution ExpectFastPathBitwise(const Problem& problem, Options fast) {
+  fast.num_threads = 1;
+  Options general = fast;
+  general.fast_paths = false;
+  Options two = fast;
+  two.num_threads = 2;
+  two.min_pairs_per_thread = 0;
+  two.block_pairs = 100;
+  Solution a = Solve(problem, fast);
+  ExpectBitwise(a, Solve(problem, general));
+  ExpectBitwise(a, Solve(problem, two));
+  return a;
+}
+
 }  // namespace dpem::dp::testing

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "dpem/dp.hpp"
 #include "bitwise.hpp"
+#include "dpem/dp.hpp"
 #include "final_state_problems.hpp"
 
 namespace dp = dpem::dp;
@@ -418,19 +418,10 @@ TEST(Consistency, NdFastPathEqualsTheGeneralCodeBitwise) {
               fast.infeasible_cost = infeasible;
               fast.store_cost_to_go = true;
               fast.forward = dp::ForwardMode::kReoptimize;
-              fast.num_threads = 1;
-              dp::Options general = fast;
-              general.fast_paths = false;
-              dp::Options two = fast;
-              two.num_threads = 2;
-              two.min_pairs_per_thread = 0;
-              two.block_pairs = 100;  // several blocks per stage
               SCOPED_TRACE(std::to_string(states) + " states" + (uniform ? " uniform" : "") +
                            (mode ? " mode" : "") + " " + dp::ToString(boundary) + " " +
                            dp::ToString(interpolation) + " " + std::to_string(infeasible));
-              const dp::Solution a = dp::Solve(p, fast);
-              dp::testing::ExpectBitwise(a, dp::Solve(p, general));
-              dp::testing::ExpectBitwise(a, dp::Solve(p, two));
+              const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
               checked += a.ok() ? 1 : 0;
             }
           }

@@ -125,18 +125,9 @@ TEST(DiscreteShift, TheFastPathGivesTheGeneralCodesResultsBitwise) {
           fast.interpolation = interpolation;
           fast.infeasible_cost = infeasible;
           fast.store_cost_to_go = true;
-          fast.num_threads = 1;
-          dp::Options general = fast;
-          general.fast_paths = false;
-          dp::Options two = fast;
-          two.num_threads = 2;
-          two.min_pairs_per_thread = 0;
-          two.block_pairs = 100;  // several blocks per stage
           SCOPED_TRACE(std::string(flag ? "flag " : "") + dp::ToString(boundary) + " " +
                        dp::ToString(interpolation) + " " + std::to_string(infeasible));
-          const dp::Solution a = dp::Solve(p, fast);
-          dp::testing::ExpectBitwise(a, dp::Solve(p, general));
-          dp::testing::ExpectBitwise(a, dp::Solve(p, two));
+          const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
           // Against the model without the hook: the fast path must change nothing.
           dp::testing::ExpectBitwise(a, dp::Solve(ModeShift(flag, false), fast));
           reached += a.ok() ? 1 : 0;

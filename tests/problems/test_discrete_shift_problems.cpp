@@ -4,10 +4,9 @@
 // discrete states declared as ordinary interpolated axes, for the plain rule and the level set.
 #include <gtest/gtest.h>
 
-#include <cstring>
-#include <functional>
 #include <string>
 
+#include "dp/bitwise.hpp"
 #include "dpem/dp.hpp"
 #include "dpem/models/builtin_cycles.hpp"
 #include "dpem/problems/parallel_hev.hpp"
@@ -19,21 +18,6 @@ namespace pr = dpem::problems;
 namespace models = dpem::models;
 
 namespace {
-
-void ExpectSameBytes(const dp::Solution& a, const dp::Solution& b) {
-  ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
-  ASSERT_TRUE(a.cost_to_go && b.cost_to_go);
-  const auto& ja = a.cost_to_go->values;
-  const auto& jb = b.cost_to_go->values;
-  ASSERT_EQ(ja.size(), jb.size());
-  EXPECT_EQ(std::memcmp(ja.data(), jb.data(), ja.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
-  for (int k = 0; k < a.policy->num_stages(); ++k) {
-    for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
-      ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
-    }
-  }
-}
 
 // The same problem with every discrete axis replaced by an interpolated one on the same points.
 dp::Problem Interpolated(const dp::Problem& p) {
@@ -57,15 +41,8 @@ void CheckProblem(const std::string& name, const dp::Problem& p) {
     dp::Options fast;
     fast.boundary = boundary;
     fast.store_cost_to_go = true;
-    dp::Options general = fast;
-    general.fast_paths = false;
-    dp::Options two = fast;
-    two.num_threads = 2;
-    two.min_pairs_per_thread = 0;
-    const dp::Solution a = dp::Solve(p, fast);
-    ExpectSameBytes(a, dp::Solve(p, general));
-    ExpectSameBytes(a, dp::Solve(p, two));
-    ExpectSameBytes(a, dp::Solve(Interpolated(p), fast));
+    const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
+    dp::testing::ExpectBitwise(a, dp::Solve(Interpolated(p), fast));
     // The level set solves them all; on these coarse grids the plain rule finds no way into the
     // box for the series and power-split engine states (an infeasible status, compared too).
     if (boundary == dp::Boundary::kLevelSet) {

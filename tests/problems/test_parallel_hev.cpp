@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
+#include "dp/bitwise.hpp"
 #include "dpem/dp.hpp"
 #include "dpem/models/builtin_cycles.hpp"
 #include "dpem/models/conventional.hpp"
@@ -72,14 +72,16 @@ TEST(ParallelHev, UsesLessFuelThanTheConventionalCarWithTheSameEngine) {
     const models::Gearbox gearbox(p.gearbox.params);
     const auto engine = p.engine.Make();
     const auto schedule = models::ShiftSchedule::FromEngineSpeedBand(
-        gearbox, p.vehicle.params.wheel_radius, p.gearbox.shift_low_speed, p.gearbox.shift_high_speed);
+        gearbox, p.vehicle.params.wheel_radius, p.gearbox.shift_low_speed,
+        p.gearbox.shift_high_speed);
     models::ConventionalOptions start_stop;
     start_stop.start_stop = true;  // the hybrid stops its engine at rest: compare like with like
-    const models::ConventionalResult conventional =
-        models::ConventionalFuelConsumption(s.cycle, vehicle, gearbox, schedule, *engine, start_stop);
+    const models::ConventionalResult conventional = models::ConventionalFuelConsumption(
+        s.cycle, vehicle, gearbox, schedule, *engine, start_stop);
     ASSERT_EQ(conventional.num_infeasible, 0);
     EXPECT_LT(s.summary.fuel_kg, 0.9 * conventional.fuel_mass)
-        << cycle << ": hybrid " << s.summary.fuel_kg << " kg, conventional " << conventional.fuel_mass;
+        << cycle << ": hybrid " << s.summary.fuel_kg << " kg, conventional "
+        << conventional.fuel_mass;
     EXPECT_TRUE(s.summary.final_state_in_box) << cycle;
     EXPECT_GE(s.summary.final_soc, 0.5 - 1e-9);
     EXPECT_LE(s.summary.final_soc, 0.6 + 1e-9);
@@ -119,10 +121,12 @@ TEST(ParallelHev, EnergyBalanceOfTheSignalsCloses) {
   for (int k = 0; k < t.num_stages(); ++k) {
     auto at = [&](const std::string& name) { return t.signals(k, t.SignalIndex(name)); };
     const double balance = at(pr::signals::kEnginePower) + at(pr::signals::kBatteryChemicalPower) -
-                           at(pr::signals::kAuxiliaryPower) - at("gearbox_loss") - at("clutch_loss") -
-                           at("motor_loss") - at("battery_loss") - at("inertia_power") -
-                           at(pr::signals::kBrakePower) - at(pr::signals::kWheelPower);
-    ASSERT_NEAR(balance, 0.0, 1e-6 * (1.0 + std::abs(at(pr::signals::kWheelPower)))) << "stage " << k;
+                           at(pr::signals::kAuxiliaryPower) - at("gearbox_loss") -
+                           at("clutch_loss") - at("motor_loss") - at("battery_loss") -
+                           at("inertia_power") - at(pr::signals::kBrakePower) -
+                           at(pr::signals::kWheelPower);
+    ASSERT_NEAR(balance, 0.0, 1e-6 * (1.0 + std::abs(at(pr::signals::kWheelPower))))
+        << "stage " << k;
   }
   // The fuel is the integral of the fuel rate, and the DP cost is that fuel.
   EXPECT_NEAR(s.summary.fuel_kg, s.solution.cost, 1e-12);
@@ -136,7 +140,8 @@ TEST(ParallelHev, TheGearByDpAndTheEngineStateVariantsSolve) {
   gear_dp.gearbox.choice = "dp";
   const Solved gears = SolveParallel("jp1015", gear_dp, {101, 21});
   ASSERT_TRUE(gears.solution.ok()) << gears.solution.message;
-  const Solved schedule_coarse = SolveParallel("jp1015", pr::ParallelHevParams(), pr::GridSettings{101, 21});
+  const Solved schedule_coarse =
+      SolveParallel("jp1015", pr::ParallelHevParams(), pr::GridSettings{101, 21});
   // Choosing the gear can only help (the schedule's gears are among the choices).
   EXPECT_LE(gears.solution.cost_to_go_initial, schedule_coarse.solution.cost_to_go_initial + 1e-12);
 
@@ -148,7 +153,8 @@ TEST(ParallelHev, TheGearByDpAndTheEngineStateVariantsSolve) {
   // Start costs make the optimum start less often than the free-start optimum.
   EXPECT_LT(starts.summary.engine_starts, schedule_coarse.summary.engine_starts);
   // The cost is the fuel plus start_fuel per start.
-  EXPECT_NEAR(starts.solution.cost, starts.summary.fuel_kg + 1e-3 * starts.summary.engine_starts, 1e-9);
+  EXPECT_NEAR(starts.solution.cost, starts.summary.fuel_kg + 1e-3 * starts.summary.engine_starts,
+              1e-9);
 }
 
 TEST(ParallelHev, ThePreviousGearStateChargesEachShift) {
@@ -162,7 +168,8 @@ TEST(ParallelHev, ThePreviousGearStateChargesEachShift) {
   pr::ParallelHevParams stateful = free_shifts;
   stateful.gear_state = true;
   stateful.shift_penalty = 0.0;
-  const Solved zero_penalty = SolveParallel("ece15", stateful, pr::GridSettings{51, 11}, &level_set);
+  const Solved zero_penalty =
+      SolveParallel("ece15", stateful, pr::GridSettings{51, 11}, &level_set);
   ASSERT_TRUE(zero_penalty.solution.ok()) << zero_penalty.solution.message;
   // With no penalty the previous gear changes nothing: the same optimum.
   EXPECT_NEAR(zero_penalty.solution.cost_to_go_initial, without_state.solution.cost_to_go_initial,
@@ -171,14 +178,17 @@ TEST(ParallelHev, ThePreviousGearStateChargesEachShift) {
   stateful.shift_penalty = 2e-3;
   const Solved penalized = SolveParallel("ece15", stateful, pr::GridSettings{51, 11});
   ASSERT_TRUE(penalized.solution.ok()) << penalized.solution.message;
-  const auto shifts = [](const Solved& s) { return s.solution.trajectory.Column("gear_shift").sum(); };
+  const auto shifts = [](const Solved& s) {
+    return s.solution.trajectory.Column("gear_shift").sum();
+  };
   EXPECT_LT(shifts(penalized), shifts(zero_penalty));
   // The cost is the fuel plus the penalty per shift.
   EXPECT_NEAR(penalized.solution.cost, penalized.summary.fuel_kg + 2e-3 * shifts(penalized), 1e-9);
 
   pr::ParallelHevParams wrong;
   wrong.gear_state = true;  // without the DP choosing the gear
-  EXPECT_THROW(pr::ParallelHevProblem(wrong).Build(models::BuiltinCycle("ece15"), {}), pr::ConfigError);
+  EXPECT_THROW(pr::ParallelHevProblem(wrong).Build(models::BuiltinCycle("ece15"), {}),
+               pr::ConfigError);
 }
 
 TEST(ParallelHev, DiscreteEngineAndGearStatesGiveTheResultsOfInterpolatedOnes) {
@@ -208,16 +218,6 @@ TEST(ParallelHev, DiscreteEngineAndGearStatesGiveTheResultsOfInterpolatedOnes) {
     const dp::Solution a = dp::Solve(discrete, o);
     const dp::Solution b = dp::Solve(interpolated, o);
     ASSERT_TRUE(a.ok()) << a.message;
-    ASSERT_TRUE(b.ok()) << b.message;
-    const auto& ja = a.cost_to_go->values;
-    const auto& jb = b.cost_to_go->values;
-    ASSERT_EQ(ja.size(), jb.size());
-    EXPECT_EQ(std::memcmp(ja.data(), jb.data(), ja.size() * sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
-    for (int k = 0; k < a.policy->num_stages(); ++k) {
-      for (int64_t n = 0; n < a.policy->num_nodes(); ++n) {
-        ASSERT_EQ(a.policy->Get(k, n), b.policy->Get(k, n)) << "stage " << k << " node " << n;
-      }
-    }
+    dp::testing::ExpectBitwise(a, b);
   }
 }
