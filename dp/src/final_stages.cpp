@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/pair_rules.hpp"
+
 namespace dpem::dp::detail {
 
 namespace {
@@ -33,8 +35,7 @@ FinalStagesSearch::FinalStagesSearch(const Problem& problem, int requested, doub
     stages_ = l;
   }
   for (int i = 0; i < dims_; ++i) {
-    const double span = problem.grid.axis(i).hi() - problem.grid.axis(i).lo();
-    scale_[static_cast<std::size_t>(i)] = span > 0.0 ? 1.0 / span : 1.0;
+    scale_[static_cast<std::size_t>(i)] = OffGridScale(problem.grid.axis(i));
   }
   const auto n = static_cast<std::size_t>(problem.inputs.num_combinations());
   levels_.resize(static_cast<std::size_t>(stages_));

@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// As LevelArrival: distances in units of the state's grid span.
-double SpanScale(const Axis& axis) {
-  const double span = axis.hi() - axis.lo();
-  return span > 0.0 ? 1.0 / span : 1.0;
-}
-
 // Whether the path suits the problem: one continuous state on a uniform axis, the others
 // discrete, no boundary line (whose cells need the general interpolation).
 bool Suits(const Problem& problem, const Options& options, int* continuous) {
@@ -66,8 +60,12 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   level_set_ = options.boundary == Boundary::kLevelSet;
   nearest_ = options.interpolation == Interpolation::kNearest;
   for (int i = 0; i < grid.dims(); ++i) {
-    if (grid.axis(i).is_discrete()) discrete_.push_back(i);
+    if (!grid.axis(i).is_discrete()) continue;
+    discrete_.push_back(i);
+    discrete_scale_.push_back(OffGridScale(grid.axis(i)));
   }
+  discrete_lower_.resize(discrete_.size());
+  discrete_upper_.resize(discrete_.size());
   combinations_ = Combinations(grid);
   nu_ = problem.inputs.num_combinations();
   padded_ = Padded(nu_);
@@ -107,7 +105,7 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   kernel_.inverse_step = axis.inverse_step();
   kernel_.last = axis.size() - 1;
   kernel_.stride = static_cast<int>(grid.stride(continuous_));
-  kernel_.scale = SpanScale(axis);
+  kernel_.scale = OffGridScale(axis);
   kernel_.cells = cells_begin_;
   kernel_.infeasible = options.infeasible_cost;
 }
@@ -117,6 +115,12 @@ bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& 
   const int k_next = stage.k + 1;
   if (!eligible_ || k_next >= problem_.num_stages) return false;
   const StateGrid& grid = problem_.grid;
+  // The discrete states' limits at the next stage, once for all label combinations and inputs.
+  const double tol = problem_.bound_tolerance;
+  for (std::size_t j = 0; j < discrete_.size(); ++j) {
+    discrete_lower_[j] = problem_.LowerBound(k_next, discrete_[j]) - tol;
+    discrete_upper_[j] = problem_.UpperBound(k_next, discrete_[j]) + tol;
+  }
   for (int64_t d = 0; d < combinations_; ++d) {
     int64_t rest = d;
     for (int i : discrete_) {
@@ -129,10 +133,9 @@ bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& 
                           next_ptrs_.data(), cost_.data(), feasible_.data())) {
       return false;
     }
-    Settle(d, k_next);
+    Settle(d);
   }
   if (!level_set_) {
-    const double tol = problem_.bound_tolerance;
     kernel_.lower = problem_.LowerBound(k_next, continuous_) - tol;
     kernel_.upper = problem_.UpperBound(k_next, continuous_) + tol;
   }
@@ -140,9 +143,8 @@ bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& 
   return true;
 }
 
-void NdShift::Settle(int64_t d, int k_next) {
+void NdShift::Settle(int64_t d) {
   const StateGrid& grid = problem_.grid;
-  const double tol = problem_.bound_tolerance;
   const std::size_t offset = static_cast<std::size_t>(d * padded_);
   for (int64_t c = 0; c < nu_; ++c) {
     const auto u = static_cast<std::size_t>(c);
@@ -150,16 +152,15 @@ void NdShift::Settle(int64_t d, int k_next) {
     bool rejected = !UsablePair(feasible_[u], cost_[u]);
     double outside = -kInf;
     int64_t base = 0;
-    for (int i : discrete_) {
+    for (std::size_t j = 0; j < discrete_.size(); ++j) {
+      const int i = discrete_[j];
       const Axis& axis = grid.axis(i);
       double y = next_[static_cast<std::size_t>(i)][u];
       if (level_set_) {
-        outside = std::max(outside, OffGrid(y, axis.lo(), axis.hi(), SpanScale(axis)));
+        outside = std::max(outside, OffGrid(y, axis.lo(), axis.hi(), discrete_scale_[j]));
         y = std::clamp(y, axis.lo(), axis.hi());
       } else {
-        const double lower = problem_.LowerBound(k_next, i) - tol;
-        const double upper = problem_.UpperBound(k_next, i) + tol;
-        rejected = rejected || !(y >= lower && y <= upper);
+        rejected = rejected || !(y >= discrete_lower_[j] && y <= discrete_upper_[j]);
       }
       const int node = DiscreteIndex(axis, y);
       rejected = rejected || node < 0;

@@ -30,8 +30,7 @@ class LevelArrival {
     // Distances are measured in units of each state's grid span, so that states of different
     // units weigh alike in the maximum.
     for (int i = 0; i < dims_; ++i) {
-      const double span = problem.grid.axis(i).hi() - problem.grid.axis(i).lo();
-      scale_[static_cast<std::size_t>(i)] = span > 0.0 ? 1.0 / span : 1.0;
+      scale_[static_cast<std::size_t>(i)] = OffGridScale(problem.grid.axis(i));
     }
   }
 

@@ -42,7 +42,7 @@ class NdMinimizer {
       a.last = axis.size() - 1;
       a.stride = grid.stride(i);
       const double span = axis.hi() - axis.lo();
-      a.scale = span > 0.0 ? 1.0 / span : 1.0;  // as LevelArrival
+      a.scale = OffGridScale(axis);
       if (a.uniform) a.inverse_step = axis.inverse_step();
       if (a.discrete && axis.size() >= 2) {
         // Evenly spaced labels (0, 1, 2, ... gears): the node guessed by arithmetic, then checked.

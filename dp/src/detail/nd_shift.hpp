@@ -52,8 +52,8 @@ class NdShift {
  private:
   NdShiftInputs InputsOf(int64_t node) const;
   // The per-input values of label combination d from the model's answers in next_, cost_ and
-  // feasible_.
-  void Settle(int64_t d, int k_next);
+  // feasible_, with the discrete states' limits of the stage being prepared.
+  void Settle(int64_t d);
   void InterleaveTables(const double* table, const double* level);
 
   const Problem& problem_;
@@ -62,7 +62,9 @@ class NdShift {
   bool nearest_ = false;
   int continuous_ = -1;        // the continuous state
   std::vector<int> discrete_;  // the discrete states, in state order
-  int64_t combinations_ = 0;   // of the discrete states' labels
+  // Theirs: OffGrid's scale, and the limits of the next stage with tolerance (set per stage).
+  std::vector<double> discrete_scale_, discrete_lower_, discrete_upper_;
+  int64_t combinations_ = 0;  // of the discrete states' labels
   int64_t nu_ = 0, padded_ = 0;
   std::vector<int32_t> combination_of_node_;
   std::vector<double> node_values_;  // [node][state]

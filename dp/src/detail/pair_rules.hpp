@@ -27,6 +27,13 @@ inline double OffGrid(double x, double lo, double hi, double scale) {
   return std::max(lo - x, x - hi) * scale;
 }
 
+// Level set: OffGrid's scale of one state, 1 / its grid's span (1 for a one-point axis), so that
+// states of different units weigh alike in the maximum.
+inline double OffGridScale(const Axis& axis) {
+  const double span = axis.hi() - axis.lo();
+  return span > 0.0 ? 1.0 / span : 1.0;
+}
+
 // Level set: V at a next state from V at its projection onto the grid and the largest OffGrid.
 inline double WithOffGrid(double v, double outside) {
   return outside > 0.0 ? std::max(v, outside) : v;
