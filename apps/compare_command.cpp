@@ -24,17 +24,19 @@ namespace {
 
 namespace ctl = controllers;
 
-ctl::ControllerParameters LoadControllerParameters(const std::string& file) {
-  ctl::ControllerParameters p;
-  if (file.empty()) return p;
+// The registry's tables with their defaults, then the file's values.
+ctl::ControllerSettings LoadControllerSettings(const ctl::ControllerRegistry& registry,
+                                               const std::string& file) {
+  ctl::ControllerSettings settings = registry.DefaultSettings();
+  if (file.empty()) return settings;
   try {
-    p.Parameters().LoadFile(file);
+    settings.LoadFile(file);
   } catch (const problems::ConfigError& e) {
     throw UsageError(e.what());
   }
-  const std::string bad = p.Validate();
+  const std::string bad = settings.Validate();
   if (!bad.empty()) throw UsageError(file + ": " + bad);
-  return p;
+  return settings;
 }
 
 void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
@@ -94,14 +96,12 @@ int RunCompare(const CompareFlags& flags) {
   const ctl::ControllerRegistry registry = CompareRegistry(flags.train_cycles);
   std::unique_ptr<problems::PowertrainProblem> problem = LoadProblem(f);
   const models::Cycle cycle = LoadCycle(problem->CycleFor(f.cycle), f.cycle_vars);
-  const std::vector<std::string> names = flags.controllers.empty()
-                                             ? registry.NamesFor(problem->name())
-                                             : ctl::SplitNames(flags.controllers);
-  {
-    const std::string bad = registry.Check(names, problem->name());
+  std::vector<std::string> names = ctl::SplitNames(flags.controllers);
+  if (!flags.controllers.empty()) {
+    const std::string bad = registry.CheckNames(names);
     if (!bad.empty()) throw UsageError("--controllers: " + bad);
   }
-  const ctl::ControllerParameters parameters = LoadControllerParameters(flags.controller_config);
+  ctl::ControllerSettings settings = LoadControllerSettings(registry, flags.controller_config);
   dp::Options options = MakeOptions(*problem, f);
   MemoryBudget budget(f.max_memory);
   budget.CheckBeforeBuild(*problem, cycle, f, options);
@@ -110,6 +110,18 @@ int RunCompare(const CompareFlags& flags) {
   const problems::GridSettings grids{f.state_points, f.input_points};
   const dp::Problem dp_problem = BuildOrThrow(*problem, cycle, grids);
   ThrowIfInterrupted("building the problem");
+  // Which controllers apply is known once the problem is built (its states and signals).
+  const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(*problem, dp_problem);
+  if (flags.controllers.empty()) {
+    names = registry.NamesFor(offered);
+    if (names.size() < 2) {
+      throw UsageError("no causal controller applies to problem '" + problem->name() +
+                       "' (`dpem controllers` lists what each needs); `dpem solve` gives its DP "
+                       "optimum and figures");
+    }
+  } else if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
+    throw UsageError("--controllers: " + bad);
+  }
   options.memory_limit_bytes = budget.limit();
   {
     const std::string bad = options.Validate();
@@ -125,7 +137,7 @@ int RunCompare(const CompareFlags& flags) {
   ctl::Comparison comparison;
   try {
     ctl::ControllerContext context =
-        ctl::MakeContext(*problem, cycle, dp_problem, options, parameters);
+        ctl::MakeContext(*problem, cycle, dp_problem, options, std::move(settings));
     context.check_interrupt = [] { ThrowIfInterrupted("the shooting of a controller's factor"); };
     ctl::CompareOptions compare_options;
     compare_options.soc_valuation =
@@ -169,16 +181,14 @@ int RunControllers() {
   // Comments, so that the whole output is a TOML file to edit.
   std::printf("# Controllers of `dpem compare` (--controllers NAME,NAME,...):\n");
   for (const controllers::ControllerEntry& e : registry.entries()) {
-    std::string applies;
-    for (const std::string& p : e.problems) applies += (applies.empty() ? "" : ", ") + p;
-    std::printf("#   %-11s %s%s\n", e.name.c_str(), e.description.c_str(),
-                applies.empty() ? "" : (" [" + applies + "]").c_str());
+    std::printf("#   %-11s %s\n#   %-11s   needs: %s\n", e.name.c_str(), e.description.c_str(), "",
+                e.needs.Describe().c_str());
   }
-  controllers::ControllerParameters parameters;
+  controllers::ControllerSettings settings = registry.DefaultSettings();
   std::printf(
       "\n# Controller parameters: edit and pass with dpem compare --controller-config "
       "FILE.toml\n\n%s",
-      parameters.Parameters().ToToml().c_str());
+      settings.ToToml().c_str());
   return kOptimal;
 }
 

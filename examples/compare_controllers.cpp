@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   const dpem::dp::Problem dp_problem = problem.Build(cycle, {});
 
   const ctl::ControllerContext context =
-      ctl::MakeContext(problem, cycle, dp_problem, problem.DefaultOptions(), {});
+      ctl::MakeContext(problem, cycle, dp_problem, problem.DefaultOptions(),
+                       ctl::BuiltinControllers().DefaultSettings());
   const ctl::Comparison c = ctl::Compare(context, {"dp", "ecms", "aecms", "pmp", "rule"});
   std::printf("%s\n", c.Table().c_str());
 

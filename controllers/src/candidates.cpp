@@ -4,6 +4,19 @@
 
 namespace dpem::controllers::detail {
 
+int64_t CheapestWithEngine(const dp::StageEvaluation& e, int engine_on, bool on) {
+  int64_t best = -1;
+  for (int64_t i = 0; i < e.size; ++i) {
+    if (!e.feasible[static_cast<std::size_t>(i)] || (Signal(e, engine_on, i) > 0.5) != on) {
+      continue;
+    }
+    if (best < 0 || e.cost[static_cast<std::size_t>(i)] < e.cost[static_cast<std::size_t>(best)]) {
+      best = i;
+    }
+  }
+  return best;
+}
+
 int SignalIndex(const dp::Problem& problem, const std::string& name) {
   const std::vector<std::string> names = problem.model->signal_names();
   for (std::size_t i = 0; i < names.size(); ++i) {

@@ -37,6 +37,26 @@ problems::Summary FailedSummary(const ControllerContext& c, const std::string& n
   s.message = message;
   s.fuel_kg = s.fuel_l_per_100km = s.initial_soc = s.final_soc = kNaN;
   s.soc_corrected_fuel_kg = s.soc_corrected_fuel_l_per_100km = s.electric_energy_kj = kNaN;
+  s.cost = s.corrected_cost = kNaN;
+  return s;
+}
+
+// The figure the gap is taken on: the SOC-corrected fuel with a battery SOC, else the fuel or
+// the cost with the store's deviation valued.
+double CorrectedFigure(const problems::Summary& s, const problems::EnergyAccounting& a, bool soc) {
+  if (soc) return s.soc_corrected_fuel_kg;
+  return a.has_fuel() ? s.fuel_kg + (s.corrected_cost - s.cost) : s.corrected_cost;
+}
+
+double FinalValue(const problems::Summary& s, const std::string& state) {
+  for (const auto& [name, value] : s.final_state) {
+    if (name == state) return value;
+  }
+  return kNaN;
+}
+
+std::string Pad(std::string s, std::size_t width) {
+  if (s.size() < width) s.append(width - s.size(), ' ');
   return s;
 }
 
@@ -77,44 +97,85 @@ nlohmann::json Comparison::ToJson() const {
           {"soc_valuation", soc_valuation},
           {"soc_value_kg_per_soc", Number(soc_value_kg_per_soc)},
           {"soc_correction_efficiency", Number(soc_correction_efficiency)},
+          {"store", store.empty() ? nlohmann::json() : nlohmann::json(store)},
+          {"store_value_per_unit", Number(store_value_per_unit)},
           {"controllers", list}};
 }
 
 std::string Comparison::Table() const {
-  char head[256];
-  std::snprintf(head, sizeof head, "%s on %s (%.3f km)\n", problem.c_str(), cycle.c_str(),
+  char line[320];
+  std::snprintf(line, sizeof line, "%s on %s (%.3f km)\n", problem.c_str(), cycle.c_str(),
                 distance_km);
-  std::string out = head;
-  std::snprintf(head, sizeof head, "%-11s %8s %8s %9s %9s %9s %8s %7s %8s\n", "controller",
-                "fuel kg", "l/100km", "final SOC", "corr. kg", "corr. l", "gap DP", "starts",
-                "time s");
-  out += head;
-  for (const ComparedController& c : controllers) {
-    const problems::Summary& s = c.summary;
-    std::string line = c.name;
-    if (line.size() < 11) line.append(11 - line.size(), ' ');
-    line += " " + Cell("%.4f", s.fuel_kg, 8) + " " + Cell("%.3f", s.fuel_l_per_100km, 8) + " " +
-            Cell("%.4f", s.final_soc, 9) + " " + Cell("%.4f", s.soc_corrected_fuel_kg, 9) + " " +
-            Cell("%.3f", s.soc_corrected_fuel_l_per_100km, 9) + " " +
-            Cell("%+.2f%%", c.gap_to_dp_percent, 8) + " " +
-            Cell("%.0f", c.completed() ? s.engine_starts : kNaN, 7) + " " +
-            Cell("%.3f", s.solve_time_s, 8);
-    if (c.completed() && !s.final_state_in_box) line += "  (final SOC outside the box)";
-    out += line + "\n";
+  std::string out = line;
+  const problems::EnergyAccounting& a = accounting;
+  if (a.has_fuel()) {
+    const bool liquid = a.liquid_fuel;
+    std::snprintf(line, sizeof line, "%-11s %8s %8s %9s %9s %9s %8s %7s %8s\n", "controller",
+                  "fuel kg", liquid ? "l/100km" : "kg/100km", soc ? "final SOC" : "store end",
+                  "corr. kg", liquid ? "corr. l" : "c.kg/100", "gap DP", "starts", "time s");
+    out += line;
+    for (const ComparedController& c : controllers) {
+      const problems::Summary& s = c.summary;
+      const double per_distance = liquid ? s.fuel_l_per_100km : s.fuel_kg / s.distance_km * 100.0;
+      const double corrected = CorrectedFigure(s, a, soc);
+      const double corrected_per_distance =
+          soc && liquid ? s.soc_corrected_fuel_l_per_100km
+                        : corrected / (liquid ? a.fuel_density : 1.0) / s.distance_km * 100.0;
+      const double end = soc                               ? s.final_soc
+                         : c.completed() && !store.empty() ? FinalValue(c.summary, store)
+                                                           : kNaN;
+      std::string row = Pad(c.name, 11) + " " + Cell("%.4f", s.fuel_kg, 8) + " " +
+                        Cell("%.3f", per_distance, 8) + " " + Cell("%.4f", end, 9) + " " +
+                        Cell("%.4f", corrected, 9) + " " + Cell("%.3f", corrected_per_distance, 9) +
+                        " " + Cell("%+.2f%%", c.gap_to_dp_percent, 8) + " " +
+                        Cell("%.0f", c.completed() ? s.engine_starts : kNaN, 7) + " " +
+                        Cell("%.3f", s.solve_time_s, 8);
+      if (c.completed() && !s.final_state_in_box) {
+        row += soc ? "  (final SOC outside the box)" : "  (final state outside the box)";
+      }
+      out += row + "\n";
+    }
+  } else {
+    const std::string unit = a.cost_unit.empty() ? "" : " " + a.cost_unit;
+    std::snprintf(line, sizeof line, "%-11s %11s %12s %11s %8s %8s\n", "controller",
+                  ("cost" + unit).c_str(), store.empty() ? "" : "store end",
+                  ("corr." + unit).c_str(), "gap DP", "time s");
+    out += line;
+    for (const ComparedController& c : controllers) {
+      const problems::Summary& s = c.summary;
+      const double size = a.cost_unit_size;
+      const double end = c.completed() && !store.empty() ? FinalValue(c.summary, store) : kNaN;
+      std::string row = Pad(c.name, 11) + " " + Cell("%.3f", s.cost / size, 11) + " " +
+                        (store.empty() ? std::string(12, ' ') : Cell("%.4f", end, 12)) + " " +
+                        Cell("%.3f", s.corrected_cost / size, 11) + " " +
+                        Cell("%+.2f%%", c.gap_to_dp_percent, 8) + " " +
+                        Cell("%.3f", s.solve_time_s, 8);
+      if (c.completed() && !s.final_state_in_box) row += "  (final state outside the box)";
+      out += row + "\n";
+    }
+    out += "cost: " + a.cost_name + unit + "\n";
   }
-  char valuation[256];
-  if (soc_valuation == "dp") {
-    std::snprintf(valuation, sizeof valuation,
+  if (soc && soc_valuation == "dp") {
+    std::snprintf(line, sizeof line,
                   "corr.: fuel + (SOC_0 - SOC_N) x %.4f kg, DP's marginal value of SOC "
                   "(efficiency %.3f); gap: of corr. to DP's\n",
                   soc_value_kg_per_soc, soc_correction_efficiency);
-  } else {
-    std::snprintf(valuation, sizeof valuation,
+    out += line;
+  } else if (soc) {
+    std::snprintf(line, sizeof line,
                   "corr.: the SOC deviation valued at the fixed efficiency %.3f; gap: of corr. to "
                   "DP's\n",
                   soc_correction_efficiency);
+    out += line;
+  } else if (!store.empty() && soc_valuation == "dp") {
+    std::snprintf(line, sizeof line,
+                  "corr.: cost + (x_0 - x_N) x %.6g per unit of %s, DP's marginal value of the "
+                  "store; gap: of corr. to DP's\n",
+                  store_value_per_unit, store.c_str());
+    out += line;
+  } else {
+    out += "corr.: the cost itself (no store valued); gap: of corr. to DP's\n";
   }
-  out += valuation;
   for (const ComparedController& c : controllers) {
     out += "  " + c.name + ": " + (c.completed() ? c.note : c.summary.message) + "\n";
   }
@@ -123,15 +184,19 @@ std::string Comparison::Table() const {
 
 ControllerContext MakeContext(const problems::PowertrainProblem& problem,
                               const models::Cycle& cycle, const dp::Problem& dp_problem,
-                              const dp::Options& dp_options,
-                              const ControllerParameters& parameters) {
+                              const dp::Options& dp_options, ControllerSettings settings) {
   ControllerContext c;
   c.problem = &problem;
   c.cycle = &cycle;
   c.dp_problem = &dp_problem;
-  c.plant = MakePlant(problem, dp_problem);
+  c.capabilities = ProblemCapabilities::Of(problem, dp_problem);
+  if (c.capabilities.soc_state >= 0) {
+    c.plant = MakePlant(problem, dp_problem);
+  } else {
+    c.plant.soc_state = -1;  // Plant::Validate refuses it: the SOC controllers do not apply
+  }
   c.dp_options = dp_options;
-  c.parameters = parameters;
+  c.settings = std::move(settings);
   return c;
 }
 
@@ -140,13 +205,20 @@ Comparison Compare(const ControllerContext& context, const std::vector<std::stri
   if (context.problem == nullptr || context.cycle == nullptr || context.dp_problem == nullptr) {
     throw std::invalid_argument("Compare: the context needs its problem, cycle and dp_problem");
   }
-  const std::string bad = registry.Check(names, context.problem->name());
+  const ProblemCapabilities& offered = context.capabilities;
+  const std::string bad = registry.Check(names, offered);
   if (!bad.empty()) throw std::invalid_argument(bad);
-  const std::string bad_parameters = context.parameters.Validate();
+  // Every named controller's tables must be there (a context made with another registry's
+  // settings lacks them): add the defaults of those missing.
+  ControllerContext c = context;
+  for (const std::string& name : names) {
+    for (const auto& section : registry.Find(name, offered)->sections) c.settings.Add(*section);
+  }
+  const std::string bad_parameters = c.settings.Validate();
   if (!bad_parameters.empty()) throw std::invalid_argument(bad_parameters);
 
   // The grids every controller shares (DP's own options are in its details).
-  const dp::Problem& q = *context.dp_problem;
+  const dp::Problem& q = *c.dp_problem;
   nlohmann::json state_grid = nlohmann::json::array(), input_grid = nlohmann::json::array();
   for (int i = 0; i < q.grid.dims(); ++i) state_grid.push_back(q.grid.axis(i).size());
   for (int j = 0; j < q.inputs.dims(); ++j) input_grid.push_back(q.inputs.input(j).values.size());
@@ -154,37 +226,41 @@ Comparison Compare(const ControllerContext& context, const std::vector<std::stri
                                   {"states", q.grid.names()}, {"inputs", q.inputs.names()},
                                   {"stages", q.num_stages},   {"step_s", q.h}};
 
-  double dp_soc_value = kNaN;
+  double dp_store_value = kNaN;
   Comparison result;
-  result.problem = context.problem->name();
-  result.cycle = context.cycle->name();
-  result.distance_km = context.cycle->Distance() / 1000.0;
+  result.problem = c.problem->name();
+  result.cycle = c.cycle->name();
+  result.distance_km = c.cycle->Distance() / 1000.0;
+  result.accounting = c.problem->Accounting();
+  result.soc = offered.soc_state >= 0 && offered.store_state == offered.soc_state;
+  if (offered.store_state >= 0) {
+    result.store = q.grid.names()[static_cast<std::size_t>(offered.store_state)];
+  }
   for (const std::string& name : names) {
-    const ControllerEntry& entry = *registry.Find(name);
+    const ControllerEntry& entry = *registry.Find(name, offered);
     ComparedController out;
     out.name = name;
     out.description = entry.description;
-    PreparedController prepared = entry.prepare(context);
-    if (name == "dp") dp_soc_value = prepared.soc_value;
+    PreparedController prepared = entry.prepare(c);
+    if (name == "dp") dp_store_value = prepared.soc_value;
     out.setup_seconds = prepared.setup_seconds;
     out.note = prepared.note;
     out.details = prepared.details;
-    const auto finish = [&](ComparedController& c) { c.summary.options = options; };
+    const auto finish = [&](ComparedController& cc) { cc.summary.options = options; };
     if (prepared.status != dp::Status::kOptimal || prepared.controller == nullptr) {
       const dp::Status status =
           prepared.status == dp::Status::kOptimal ? dp::Status::kInfeasible : prepared.status;
-      out.summary = FailedSummary(context, name, status, prepared.message);
+      out.summary = FailedSummary(c, name, status, prepared.message);
       out.summary.solve_time_s = prepared.setup_seconds;
       out.summary.backward_time_s = prepared.details.value("backward_time_s", 0.0);
       finish(out);
       result.controllers.push_back(std::move(out));
       continue;
     }
-    dp::SimulationResult run = dp::Simulate(*context.dp_problem, *prepared.controller);
+    dp::SimulationResult run = dp::Simulate(*c.dp_problem, *prepared.controller);
     if (run.status == dp::Status::kInvalidInput) throw std::invalid_argument(run.message);
     out.run_seconds = run.seconds;
-    out.summary = problems::SummarizeSimulation(*context.problem, *context.cycle,
-                                                *context.dp_problem, run, name);
+    out.summary = problems::SummarizeSimulation(*c.problem, *c.cycle, *c.dp_problem, run, name);
     out.summary.solve_time_s = prepared.setup_seconds + run.seconds;
     out.summary.backward_time_s = prepared.details.value("backward_time_s", 0.0);
     out.summary.pairs_evaluated = prepared.setup_pairs_evaluated + run.pairs_evaluated;
@@ -196,31 +272,46 @@ Comparison Compare(const ControllerContext& context, const std::vector<std::stri
     finish(out);
     result.controllers.push_back(std::move(out));
   }
-  const problems::EnergyAccounting accounting = context.problem->Accounting();
+  const problems::EnergyAccounting& accounting = result.accounting;
   result.soc_correction_efficiency = accounting.soc_correction_efficiency;
   const ComparedController* dp = result.Find("dp");
-  if (compare_options.soc_valuation == SocValuation::kDp && dp != nullptr && dp->completed() &&
-      dp_soc_value > 0.0 && accounting.battery_energy_per_soc > 0.0) {
+  const bool valued = compare_options.soc_valuation == SocValuation::kDp && dp != nullptr &&
+                      dp->completed() && std::isfinite(dp_store_value);
+  if (valued && result.soc && dp_store_value > 0.0 && accounting.battery_energy_per_soc > 0.0) {
     // Revalue every SOC deviation at DP's marginal value: the efficiency it implies replaces the
     // fixed one in each summary.
     result.soc_valuation = "dp";
-    result.soc_value_kg_per_soc = dp_soc_value;
+    result.soc_value_kg_per_soc = dp_store_value;
+    result.store_value_per_unit = dp_store_value;
     result.soc_correction_efficiency =
-        accounting.battery_energy_per_soc / (dp_soc_value * accounting.fuel_lower_heating_value);
-    for (ComparedController& c : result.controllers) {
-      problems::Summary& s = c.summary;
+        accounting.battery_energy_per_soc / (dp_store_value * accounting.fuel_lower_heating_value);
+    for (ComparedController& cc : result.controllers) {
+      problems::Summary& s = cc.summary;
       s.soc_correction_efficiency = result.soc_correction_efficiency;
-      if (!c.completed()) continue;
-      s.soc_corrected_fuel_kg = s.fuel_kg + (s.initial_soc - s.final_soc) * dp_soc_value;
+      if (!cc.completed()) continue;
+      s.soc_corrected_fuel_kg = s.fuel_kg + (s.initial_soc - s.final_soc) * dp_store_value;
       s.soc_corrected_fuel_l_per_100km =
           s.soc_corrected_fuel_kg / accounting.fuel_density / s.distance_km * 100.0;
+      s.corrected_cost = s.cost + (s.initial_soc - s.final_soc) * dp_store_value;
+    }
+  } else if (valued && !result.soc && !result.store.empty()) {
+    // Another store: its deviation at DP's value, in the cost's unit per unit of the state.
+    result.soc_valuation = "dp";
+    result.store_value_per_unit = dp_store_value;
+    const int i = offered.store_state;
+    for (ComparedController& cc : result.controllers) {
+      if (!cc.completed()) continue;
+      const dp::Trajectory& t = cc.trajectory;
+      const double deviation = t.states(0, i) - t.states(t.num_stages(), i);
+      cc.summary.corrected_cost = cc.summary.cost + deviation * dp_store_value;
     }
   }
   if (dp != nullptr && dp->completed()) {
-    const double reference = dp->summary.soc_corrected_fuel_kg;
-    for (ComparedController& c : result.controllers) {
-      if (c.completed()) {
-        c.gap_to_dp_percent = 100.0 * (c.summary.soc_corrected_fuel_kg - reference) / reference;
+    const double reference = CorrectedFigure(dp->summary, accounting, result.soc);
+    for (ComparedController& cc : result.controllers) {
+      if (cc.completed()) {
+        cc.gap_to_dp_percent =
+            100.0 * (CorrectedFigure(cc.summary, accounting, result.soc) - reference) / reference;
       }
     }
   }

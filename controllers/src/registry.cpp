@@ -1,17 +1,35 @@
 #include "dpem/controllers/registry.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <stdexcept>
 
-#include "detail/builtin_entries.hpp"
+#include "dpem/controllers/adaptive_ecms.hpp"
+#include "dpem/controllers/cruise.hpp"
+#include "dpem/controllers/dp_entry.hpp"
+#include "dpem/controllers/ecms.hpp"
+#include "dpem/controllers/filter.hpp"
+#include "dpem/controllers/hysteresis.hpp"
+#include "dpem/controllers/parallel_rules.hpp"
+#include "dpem/controllers/pmp.hpp"
+#include "dpem/controllers/series_rules.hpp"
 
 namespace dpem::controllers {
 
-bool ControllerEntry::AppliesTo(const std::string& problem) const {
-  return problems.empty() || std::find(problems.begin(), problems.end(), problem) != problems.end();
+namespace {
+
+std::string List(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s;
 }
+
+bool SameNeeds(const ControllerNeeds& a, const ControllerNeeds& b) {
+  return a.soc == b.soc && a.fuel == b.fuel && a.store == b.store && a.traits == b.traits &&
+         a.states == b.states && a.inputs == b.inputs && a.signals == b.signals &&
+         a.num_inputs == b.num_inputs;
+}
+
+}  // namespace
 
 void ControllerRegistry::Add(ControllerEntry entry) {
   const bool bad_name =
@@ -21,12 +39,20 @@ void ControllerRegistry::Add(ControllerEntry entry) {
   if (bad_name) throw std::invalid_argument("controller name '" + entry.name + "' is malformed");
   if (!entry.prepare) throw std::invalid_argument("controller '" + entry.name + "' has no prepare");
   for (ControllerEntry& e : entries_) {
-    if (e.name == entry.name) {
+    if (e.name == entry.name && SameNeeds(e.needs, entry.needs)) {
       e = std::move(entry);
       return;
     }
   }
   entries_.push_back(std::move(entry));
+}
+
+const ControllerEntry* ControllerRegistry::Find(const std::string& name,
+                                                const ProblemCapabilities& problem) const {
+  for (const ControllerEntry& e : entries_) {
+    if (e.name == name && e.AppliesTo(problem)) return &e;
+  }
+  return nullptr;
 }
 
 const ControllerEntry* ControllerRegistry::Find(const std::string& name) const {
@@ -38,34 +64,27 @@ const ControllerEntry* ControllerRegistry::Find(const std::string& name) const {
 
 std::vector<std::string> ControllerRegistry::Names() const {
   std::vector<std::string> names;
-  for (const ControllerEntry& e : entries_) names.push_back(e.name);
-  return names;
-}
-
-std::vector<std::string> ControllerRegistry::NamesFor(const std::string& problem) const {
-  std::vector<std::string> names;
   for (const ControllerEntry& e : entries_) {
-    if (e.AppliesTo(problem)) names.push_back(e.name);
+    if (std::find(names.begin(), names.end(), e.name) == names.end()) names.push_back(e.name);
   }
   return names;
 }
 
-std::string ControllerRegistry::Check(const std::vector<std::string>& names,
-                                      const std::string& problem) const {
-  auto list = [](const std::vector<std::string>& v) {
-    std::string s;
-    for (const std::string& n : v) s += (s.empty() ? "" : ", ") + n;
-    return s;
-  };
-  if (names.empty()) return "no controllers named; known controllers: " + list(Names());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const ControllerEntry* e = Find(names[i]);
-    if (e == nullptr) {
-      return "unknown controller '" + names[i] + "'; known controllers: " + list(Names());
+std::vector<std::string> ControllerRegistry::NamesFor(const ProblemCapabilities& problem) const {
+  std::vector<std::string> names;
+  for (const ControllerEntry& e : entries_) {
+    if (e.AppliesTo(problem) && std::find(names.begin(), names.end(), e.name) == names.end()) {
+      names.push_back(e.name);
     }
-    if (!e->AppliesTo(problem)) {
-      return "controller '" + names[i] + "' does not apply to problem '" + problem +
-             "'; those that do: " + list(NamesFor(problem));
+  }
+  return names;
+}
+
+std::string ControllerRegistry::CheckNames(const std::vector<std::string>& names) const {
+  if (names.empty()) return "no controllers named; known controllers: " + List(Names());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (Find(names[i]) == nullptr) {
+      return "unknown controller '" + names[i] + "'; known controllers: " + List(Names());
     }
     if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
         names.begin() + static_cast<std::ptrdiff_t>(i)) {
@@ -73,6 +92,33 @@ std::string ControllerRegistry::Check(const std::vector<std::string>& names,
     }
   }
   return "";
+}
+
+std::string ControllerRegistry::Check(const std::vector<std::string>& names,
+                                      const ProblemCapabilities& problem) const {
+  if (std::string bad = CheckNames(names); !bad.empty()) return bad;
+  for (const std::string& name : names) {
+    if (Find(name, problem) != nullptr) continue;
+    // Why not: what the first entry of that name lacks.
+    std::string why;
+    for (const ControllerEntry& e : entries_) {
+      if (e.name == name) {
+        why = e.Missing(problem);
+        break;
+      }
+    }
+    return "controller '" + name + "' does not apply to problem '" + problem.problem + "' (it " +
+           why + "); those that do: " + List(NamesFor(problem));
+  }
+  return "";
+}
+
+ControllerSettings ControllerRegistry::DefaultSettings() const {
+  ControllerSettings s;
+  for (const ControllerEntry& e : entries_) {
+    for (const auto& section : e.sections) s.Add(*section);
+  }
+  return s;
 }
 
 std::vector<std::string> SplitNames(const std::string& list) {
@@ -97,31 +143,16 @@ std::vector<std::string> SplitNames(const std::string& list) {
 
 ControllerRegistry BuiltinControllers() {
   ControllerRegistry r;
-  r.Add({"dp",
-         "dynamic programming: the benchmark (backward sweep, then its policy forward)",
-         {},
-         detail::PrepareDp});
-  r.Add({"ecms",
-         "ECMS with a constant equivalence factor, shot to the final SOC target",
-         {},
-         detail::PrepareEcms});
-  r.Add({"aecms",
-         "adaptive ECMS: the factor follows the SOC by a PI law (causal)",
-         {},
-         detail::PrepareAdaptiveEcms});
-  r.Add({"pmp",
-         "PMP: the co-state carried by its SOC dynamics, its initial value shot",
-         {},
-         detail::PreparePmp});
-  r.Add({"rule",
-         "rule-based: parallel, electric launch and load-point shifting by SOC; series, the power "
-         "follower",
-         {"parallel", "series"},
-         detail::PrepareRule});
-  r.Add({"thermostat",
-         "series HEV thermostat: genset on/off by SOC at its best point",
-         {"series"},
-         detail::PrepareThermostat});
+  r.Add(DpEntry());
+  r.Add(EcmsEntry());
+  r.Add(AdaptiveEcmsEntry());
+  r.Add(PmpEntry());
+  r.Add(ParallelRuleEntry());
+  r.Add(PowerFollowerEntry());
+  r.Add(ThermostatEntry());
+  r.Add(FilterEntry());
+  r.Add(HysteresisEntry());
+  r.Add(CruiseEntry());
   return r;
 }
 

@@ -11,20 +11,11 @@ namespace dpem::controllers {
 
 namespace {
 
-double Signal(const dp::StageEvaluation& e, int s, int64_t i) {
-  return e.signals[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)];
-}
+using detail::Signal;
 
 // The cheapest feasible candidate with the engine off, -1 if there is none.
 int64_t EngineOff(const dp::StageEvaluation& e, int engine_on) {
-  int64_t best = -1;
-  for (int64_t i = 0; i < e.size; ++i) {
-    if (!e.feasible[static_cast<std::size_t>(i)] || Signal(e, engine_on, i) > 0.5) continue;
-    if (best < 0 || e.cost[static_cast<std::size_t>(i)] < e.cost[static_cast<std::size_t>(best)]) {
-      best = i;
-    }
-  }
-  return best;
+  return detail::CheapestWithEngine(e, engine_on, false);
 }
 
 // The battery power with the engine off (the demand at the bus), read from the first engine-off

@@ -182,6 +182,9 @@ dp::Problem EcoDrivingProblem::Build(const models::Cycle& cycle, const GridSetti
 EnergyAccounting EcoDrivingProblem::Accounting() const {
   EnergyAccounting a;
   a.soc_state = -1;  // no fuel and no SOC state: the figures carry the energy
+  a.cost_name = "battery energy";
+  a.cost_unit = "kJ";
+  a.cost_unit_size = 1e3;
   return a;
 }
 

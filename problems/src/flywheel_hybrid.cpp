@@ -120,6 +120,7 @@ EnergyAccounting FlywheelHybridProblem::Accounting() const {
   a.fuel_lower_heating_value = params_.engine.willans.lower_heating_value;
   a.fuel_density = params_.engine.willans.fuel_density / 1000.0;
   a.soc_state = -1;  // the stored energy is the flywheel's; its final box keeps the trip's own
+  a.storage_state = 0;
   return a;
 }
 

@@ -206,8 +206,11 @@ dp::Problem FuelCellHevProblem::Build(const models::Cycle& input_cycle,
 }
 
 EnergyAccounting FuelCellHevProblem::Accounting() const {
-  return detail::SocAccounting(models::kHydrogenLowerHeatingValue, params_.hydrogen_density,
-                               params_.battery, params_.soc, params_.soc_correction_efficiency);
+  EnergyAccounting a =
+      detail::SocAccounting(models::kHydrogenLowerHeatingValue, params_.hydrogen_density,
+                            params_.battery, params_.soc, params_.soc_correction_efficiency);
+  a.liquid_fuel = false;  // hydrogen is reported in kg/100 km
+  return a;
 }
 
 dp::Options FuelCellHevProblem::DefaultOptions() const {

@@ -3,9 +3,10 @@
 #include <cmath>
 
 #include "detail/cycle_stages.hpp"
-#include "detail/soc_pairs.hpp"
 #include "detail/parallel_hev_model.hpp"
+#include "detail/soc_pairs.hpp"
 #include "dpem/models/shift_schedule.hpp"
+#include "dpem/problems/traits.hpp"
 
 namespace dpem::problems {
 
@@ -170,6 +171,10 @@ dp::Problem ParallelHevProblem::BuildStages(const models::Array& speed,
     }
   }
   return Assemble(p, gearbox, std::move(stages), grids);
+}
+
+std::vector<std::string> ParallelHevProblem::Traits() const {
+  return {traits::kParallelDrivetrain};
 }
 
 EnergyAccounting ParallelHevProblem::Accounting() const {

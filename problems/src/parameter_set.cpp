@@ -192,6 +192,42 @@ double ParameterSet::NumberValue(const std::string& key) const {
   return *static_cast<const double*>(e->target);
 }
 
+nlohmann::json ParameterSet::ToJson(const std::string& table) const {
+  nlohmann::json j = nlohmann::json::object();
+  const std::string prefix = table.empty() ? "" : table + ".";
+  for (const Entry& e : entries_) {
+    if (e.key.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string name = e.key.substr(prefix.size());
+    switch (e.kind) {
+      case Kind::kNumber: {
+        const double v = *static_cast<const double*>(e.target);
+        j[name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+        break;
+      }
+      case Kind::kInteger:
+        j[name] = *static_cast<const int*>(e.target);
+        break;
+      case Kind::kFlag:
+        j[name] = *static_cast<const bool*>(e.target);
+        break;
+      case Kind::kChoice:
+      case Kind::kPath:
+      case Kind::kCycle:
+        j[name] = *static_cast<const std::string*>(e.target);
+        break;
+      case Kind::kNumberList: {
+        nlohmann::json list = nlohmann::json::array();
+        for (double v : *static_cast<const std::vector<double>*>(e.target)) {
+          list.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
+        }
+        j[name] = list;
+        break;
+      }
+    }
+  }
+  return j;
+}
+
 void ParameterSet::Validate() const {
   for (const Entry& e : entries_) CheckValue(e, "");
 }

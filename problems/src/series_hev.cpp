@@ -5,8 +5,9 @@
 #include <sstream>
 
 #include "detail/cycle_stages.hpp"
-#include "detail/soc_pairs.hpp"
 #include "detail/series_hev_model.hpp"
+#include "detail/soc_pairs.hpp"
+#include "dpem/problems/traits.hpp"
 
 namespace dpem::problems {
 
@@ -282,6 +283,8 @@ dp::Problem SeriesHevProblem::Build(const models::Cycle& input_cycle,
   problem.initial_state(0) = p.soc.initial;
   return problem;
 }
+
+std::vector<std::string> SeriesHevProblem::Traits() const { return {traits::kGenset}; }
 
 EnergyAccounting SeriesHevProblem::Accounting() const {
   return detail::SocAccounting(params_.engine.willans, params_.battery, params_.soc,

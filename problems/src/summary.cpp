@@ -55,6 +55,7 @@ Summary Summarize(const PowertrainProblem& problem, const models::Cycle& cycle,
   s.fuel_l_per_100km = s.distance_km > 0 ? liters / s.distance_km * 100.0 : kNaN;
   s.electric_energy_kj = SumTimesStep(trajectory, signals::kBatteryPower, h) / 1000.0;
   s.engine_starts = CountStarts(trajectory);
+  s.cost = trajectory.stage_cost.sum();
 
   const int n = trajectory.num_stages();
   for (std::size_t i = 0; i < trajectory.state_names.size(); ++i) {
@@ -73,6 +74,7 @@ Summary Summarize(const PowertrainProblem& problem, const models::Cycle& cycle,
     s.initial_soc = s.final_soc = kNaN;
     s.soc_corrected_fuel_kg = s.fuel_kg;
   }
+  s.corrected_cost = s.cost + (s.soc_corrected_fuel_kg - s.fuel_kg);
   s.soc_corrected_fuel_l_per_100km =
       s.distance_km > 0 ? s.soc_corrected_fuel_kg / acc.fuel_density / s.distance_km * 100.0 : kNaN;
   bool in_box = true;
@@ -98,6 +100,7 @@ Summary SummarizeSolution(const PowertrainProblem& problem, const models::Cycle&
     s.distance_km = cycle.Distance() / 1000.0;
     s.fuel_kg = s.fuel_l_per_100km = s.initial_soc = s.final_soc = kNaN;
     s.soc_corrected_fuel_kg = s.soc_corrected_fuel_l_per_100km = s.electric_energy_kj = kNaN;
+    s.cost = s.corrected_cost = kNaN;
   }
   s.controller = "dp";
   s.status = solution.status;
@@ -152,6 +155,7 @@ Summary SummarizeSimulation(const PowertrainProblem& problem, const models::Cycl
   if (result.status != dp::Status::kOptimal) {
     s.fuel_kg = s.fuel_l_per_100km = s.final_soc = kNaN;
     s.soc_corrected_fuel_kg = s.soc_corrected_fuel_l_per_100km = kNaN;
+    s.cost = s.corrected_cost = kNaN;
   }
   s.solve_time_s = result.seconds;
   s.forward_time_s = result.seconds;
@@ -185,6 +189,8 @@ nlohmann::json Summary::ToJson() const {
   j["soc_correction_efficiency"] = soc_correction_efficiency;
   j["electric_energy_kj"] = Number(electric_energy_kj);
   j["engine_starts"] = engine_starts;
+  j["cost"] = Number(cost);
+  j["corrected_cost"] = Number(corrected_cost);
   if (!figures.empty()) {
     nlohmann::json f = nlohmann::json::object();
     for (const Figure& figure : figures) f[figure.name] = Number(figure.value);

@@ -151,7 +151,11 @@ dp::Problem SupercapEvProblem::Build(const models::Cycle& input_cycle,
 
 EnergyAccounting SupercapEvProblem::Accounting() const {
   EnergyAccounting a;
-  a.soc_state = -1;  // no fuel and no battery SOC state: the figures carry the results
+  a.soc_state = -1;     // no fuel and no battery SOC state: the figures carry the results
+  a.storage_state = 0;  // the supercapacitor's voltage
+  a.cost_name = params_.cost == "battery_energy" ? "battery energy" : "battery losses";
+  a.cost_unit = "kJ";
+  a.cost_unit_size = 1e3;
   return a;
 }
 

@@ -10,22 +10,24 @@ from ._config import apply_config
 from ._result import Result, _write_atomically
 
 
-def controllers(problem=None):
+def controllers(problem=None, cycle=None):
     """The built-in controllers, as `dpem controllers` lists them: a list of dicts with name,
-    description and problems (the problems it is limited to; empty: every problem with a
-    battery). With a problem's name: only those that apply to it, in the order compare runs them.
+    description and needs (what it needs of a problem: a battery SOC, a fuel, an energy store,
+    states, inputs, signals, an architecture). With a problem's name: only those that apply to it
+    (on its default cycle, or `cycle`), in the order compare runs them. Two entries may share a
+    name ("rule" for a parallel and for a series drivetrain); with a problem, the one that applies.
     """
-    entries = [{"name": n, "description": d, "problems": list(p)}
-               for n, d, p in _dpem.controller_entries()]
     if problem is None:
-        return entries
-    names = set(_dpem.controllers_for(problem))
-    return [e for e in entries if e["name"] in names]
+        return [{"name": n, "description": d, "needs": needs}
+                for n, d, needs in _dpem.controller_entries()]
+    return [{"name": n, "description": d, "needs": needs}
+            for n, d, needs in _dpem.controllers_for(problem, cycle or "")]
 
 
 def default_controller_config():
-    """Every built-in controller's parameters as a nested dict ([ecms], [aecms], [pmp],
-    [shooting], [rule], [thermostat], [follower]); edit and pass as controller_config."""
+    """Every built-in controller's parameters as a nested dict, one table per controller ([ecms],
+    [shooting], [aecms], [pmp], [rule], [follower], [thermostat], [filter], [hysteresis],
+    [cruise]); edit and pass as controller_config."""
     return tomllib.loads(_dpem.ControllerParameters().config_toml())
 
 

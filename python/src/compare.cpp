@@ -16,8 +16,8 @@
 
 #include "bindings.hpp"
 #include "builtin_problem.hpp"
-#include "dpem/controllers/controller_parameters.hpp"
 #include "dpem/controllers/registry.hpp"
+#include "dpem/models/cycle_registry.hpp"
 #include "json_convert.hpp"
 #include "options_convert.hpp"
 #include "solve_record.hpp"
@@ -49,10 +49,19 @@ ctl::ControllerRegistry Registry(const std::vector<models::Cycle>& training = {}
 #endif
 }
 
-// Held by a shared pointer: ControllerParameters::Parameters() binds to the object's address.
+// Held by a shared pointer: ControllerSettings::Parameters() binds to the object's address. The
+// tables of every controller, the stochastic DP's included.
 struct ControllerConfig {
-  ctl::ControllerParameters parameters;
+  ctl::ControllerSettings settings = Registry().DefaultSettings();
 };
+
+// What a built-in problem offers on a cycle (its default one when none is given): built with its
+// default grids, not solved.
+ctl::ProblemCapabilities CapabilitiesOf(const std::string& name, const std::string& cycle) {
+  const std::unique_ptr<problems::PowertrainProblem> problem = problems::MakeProblem(name);
+  const models::Cycle c = models::LoadCycle(problem->CycleFor(cycle));
+  return ctl::ProblemCapabilities::Of(*problem, problem->Build(c, {}));
+}
 
 bool InFinalBox(const dp::Problem& p, const Eigen::VectorXd& x) {
   for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -102,12 +111,12 @@ py::tuple CompareBuiltin(const BuiltinProblem& bp, const models::Cycle& cycle, i
                          const std::vector<models::Cycle>& training) {
   const problems::PowertrainProblem& problem = *bp.problem;
   const ctl::ControllerRegistry registry = Registry(training);
-  const std::vector<std::string> names =
-      requested.empty() ? registry.NamesFor(problem.name()) : requested;
-  if (const std::string bad = registry.Check(names, problem.name()); !bad.empty()) {
-    throw py::value_error("controllers: " + bad);
+  if (!requested.empty()) {
+    if (const std::string bad = registry.CheckNames(requested); !bad.empty()) {
+      throw py::value_error("controllers: " + bad);
+    }
   }
-  if (const std::string bad = config.parameters.Validate(); !bad.empty()) {
+  if (const std::string bad = config.settings.Validate(); !bad.empty()) {
     throw py::value_error("controller_config: " + bad);
   }
   ctl::CompareOptions compare_options;
@@ -120,6 +129,16 @@ py::tuple CompareBuiltin(const BuiltinProblem& bp, const models::Cycle& cycle, i
   }
   const problems::GridSettings grids{state_points, input_points};
   auto dp_problem = std::make_shared<const dp::Problem>(problem.Build(cycle, grids));
+  const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(problem, *dp_problem);
+  const std::vector<std::string> names = requested.empty() ? registry.NamesFor(offered) : requested;
+  if (requested.empty() && names.size() < 2) {
+    throw py::value_error("no causal controller applies to problem '" + problem.name() +
+                          "' (dpem.controllers() lists what each needs); dpem.solve gives its DP "
+                          "optimum and figures");
+  }
+  if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
+    throw py::value_error("controllers: " + bad);
+  }
   dp::Options options = BuiltinOptions(problem, values);
   options.progress = PythonProgress(progress);
 
@@ -129,7 +148,7 @@ py::tuple CompareBuiltin(const BuiltinProblem& bp, const models::Cycle& cycle, i
     py::gil_scoped_release release;
     try {
       ctl::ControllerContext context =
-          ctl::MakeContext(problem, cycle, *dp_problem, options, config.parameters);
+          ctl::MakeContext(problem, cycle, *dp_problem, options, config.settings);
       context.check_interrupt = CheckPythonSignals;
       comparison = ctl::Compare(context, names, registry, compare_options);
     } catch (const std::invalid_argument& e) {
@@ -163,27 +182,37 @@ void RegisterCompare(py::module_& m) {
         py::list out;
         const ctl::ControllerRegistry registry = Registry();
         for (const ctl::ControllerEntry& e : registry.entries()) {
-          out.append(py::make_tuple(e.name, e.description, e.problems));
+          out.append(py::make_tuple(e.name, e.description, e.needs.Describe()));
         }
         return out;
       },
-      "The built-in controllers: (name, description, problems it is limited to) per entry.");
+      "The built-in controllers: (name, description, what it needs of a problem) per entry.");
   m.def(
-      "controllers_for", [](const std::string& problem) { return Registry().NamesFor(problem); },
-      py::arg("problem"), "The names of the controllers that apply to a problem, in order.");
+      "controllers_for",
+      [](const std::string& problem, const std::string& cycle) {
+        const ctl::ControllerRegistry registry = Registry();
+        const ctl::ProblemCapabilities offered = CapabilitiesOf(problem, cycle);
+        py::list out;
+        for (const std::string& name : registry.NamesFor(offered)) {
+          const ctl::ControllerEntry* e = registry.Find(name, offered);
+          out.append(py::make_tuple(e->name, e->description, e->needs.Describe()));
+        }
+        return out;
+      },
+      py::arg("problem"), py::arg("cycle") = "",
+      "The controllers that apply to a built-in problem (on its default cycle, or the one "
+      "named), in order: (name, description, needs) of the entry compare runs.");
   py::class_<ControllerConfig, std::shared_ptr<ControllerConfig>>(
       m, "ControllerParameters", "Every built-in controller's parameters, loaded from TOML.")
       .def(py::init<>())
       .def("load_config_file",
-           [](ControllerConfig& c, const std::string& path) {
-             c.parameters.Parameters().LoadFile(path);
-           })
+           [](ControllerConfig& c, const std::string& path) { c.settings.LoadFile(path); })
       .def("load_config_text",
            [](ControllerConfig& c, const std::string& text, const std::string& source) {
-             c.parameters.Parameters().LoadString(text, source);
+             c.settings.LoadString(text, source);
            })
-      .def("config_toml", [](ControllerConfig& c) { return c.parameters.Parameters().ToToml(); })
-      .def("validate", [](const ControllerConfig& c) { return c.parameters.Validate(); });
+      .def("config_toml", [](ControllerConfig& c) { return c.settings.ToToml(); })
+      .def("validate", [](const ControllerConfig& c) { return c.settings.Validate(); });
   m.def("compare", &CompareBuiltin, py::arg("problem"), py::arg("cycle"), py::arg("state_points"),
         py::arg("input_points"), py::arg("options"), py::arg("controllers"), py::arg("parameters"),
         py::arg("soc_valuation"), py::arg("progress") = py::none(),

@@ -114,6 +114,20 @@ def test_controller_config_and_listing():
     assert {"ecms", "aecms", "pmp", "shooting", "rule"} <= set(config)
     names = [e["name"] for e in dpem.controllers()]
     assert names[:4] == ["dp", "ecms", "aecms", "pmp"]
+    assert all(e["needs"] for e in dpem.controllers())
+
+
+def test_the_controllers_of_a_problem_are_those_its_capabilities_admit(tmp_path, cli):
+    # The series HEV's "rule" is the power follower, the parallel's its own rules.
+    series = {e["name"]: e for e in dpem.controllers("series")}
+    assert list(series) == ["dp", "ecms", "aecms", "pmp", "rule", "thermostat"]
+    assert "genset" in series["rule"]["needs"]
+    assert [e["name"] for e in dpem.controllers("supercap-ev")] == ["dp", "filter"]
+    # The flywheel hybrid through Python and the command line: the same summary.
+    py = dpem.compare("flywheel", cycle="ece15")
+    assert py.names == ["dp", "hysteresis"]
+    assert py.results["hysteresis"].status == "completed"
+    assert_same(py.summary, cli_compare(cli, tmp_path / "cli", "flywheel", "--cycle", "ece15"))
 
 
 def test_bad_input():

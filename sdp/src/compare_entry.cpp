@@ -3,6 +3,7 @@
 #include <memory>
 #include <utility>
 
+#include "dpem/problems/traits.hpp"
 #include "dpem/sdp/prepare.hpp"
 
 namespace dpem::sdp {
@@ -16,7 +17,10 @@ controllers::ControllerEntry SdpCompareEntry(std::vector<models::Cycle> training
           ? std::string("the compared cycle")
           : (training_names.empty() ? std::string("the training cycles") : training_names);
   e.description = "stochastic DP, a causal policy from a Markov driver model of " + trained_on;
-  e.problems = {"parallel"};
+  // PrepareSdpController builds its Markov problem from a parallel HEV's parameters.
+  e.needs.soc = true;
+  e.needs.fuel = true;
+  e.needs.traits = {problems::traits::kParallelDrivetrain};
   auto cycles = std::make_shared<const std::vector<models::Cycle>>(std::move(training_cycles));
   e.prepare = [cycles, trained_on, options](const controllers::ControllerContext& c) {
     const std::vector<models::Cycle> own = {*c.cycle};

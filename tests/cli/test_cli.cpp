@@ -287,7 +287,8 @@ TEST_F(Cli, CompareRefusesBadControllersAndOptionsWithTwo) {
   }
   const CliRun conventional = Dpem("compare conventional --cycle ece15");
   EXPECT_EQ(conventional.exit_code, 2) << conventional.out;
-  EXPECT_NE(conventional.out.find("no battery"), std::string::npos) << conventional.out;
+  EXPECT_NE(conventional.out.find("no causal controller applies"), std::string::npos)
+      << conventional.out;
   const fs::path bad = Write("bad_controllers.toml", "[ecms]\nequivalence = 2\n");
   const CliRun r = Dpem("compare parallel --cycle ece15 --controller-config " + bad.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
@@ -390,4 +391,28 @@ TEST_F(Cli, AFinalStateOutsideTheBoxIsNeverOptimalAndExitsWithThree) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["status"], "optimal");
   EXPECT_GE(j["final_soc"].get<double>(), 0.5 - 1e-9);
+}
+
+TEST_F(Cli, CompareRunsTheBookSystemsWithTheControllersTheirCapabilitiesAdmit) {
+  // Which controllers run is decided by what each problem offers: an energy store and a DC/DC
+  // (the frequency split), an engine switched by its store (the hysteresis), a route with speed
+  // and time states (cruising). ECE-15: one city cycle, seconds even under the sanitizers.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"supercap-ev", "filter"}, {"flywheel", "hysteresis"}, {"eco-driving", "cruise"}};
+  for (const auto& [problem, controller] : cases) {
+    const fs::path out = dir_ / problem;
+    const CliRun r = Dpem("compare " + problem + " --cycle ece15 --no-plots --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << problem << "\n" << r.out;
+    std::ifstream in(out / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["controllers"].size(), 2u) << problem;
+    EXPECT_EQ(j["controllers"][1]["name"], controller) << problem;
+    EXPECT_EQ(j["controllers"][1]["status"], "completed") << problem;
+    EXPECT_GE(j["controllers"][1]["gap_to_dp_percent"].get<double>(), -1.0) << problem;
+    EXPECT_TRUE(fs::exists(out / ("trajectory_" + controller + ".csv"))) << problem;
+  }
+  // A controller whose needs the problem does not meet is refused with what it lacks.
+  const CliRun r = Dpem("compare supercap-ev --cycle ece15 --controllers dp,ecms");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("needs a battery SOC"), std::string::npos) << r.out;
 }

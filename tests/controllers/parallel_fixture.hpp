@@ -36,9 +36,14 @@ struct ParallelCase {
     return defaults;
   }
 
-  ControllerContext Context(const ControllerParameters& parameters = {}) const {
-    return MakeContext(problem, cycle, dp_problem, options, parameters);
+  // The built-in controllers' default settings, or the given ones.
+  ControllerContext Context() const {
+    return MakeContext(problem, cycle, dp_problem, options, BuiltinControllers().DefaultSettings());
   }
+  ControllerContext Context(const ControllerSettings& settings) const {
+    return MakeContext(problem, cycle, dp_problem, options, settings);
+  }
+  ProblemCapabilities Capabilities() const { return ProblemCapabilities::Of(problem, dp_problem); }
 };
 
 }  // namespace dpem::controllers::testing

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "dpem/controllers/compare.hpp"
+#include "dpem/controllers/ecms.hpp"
+#include "dpem/controllers/shooting.hpp"
 #include "dpem/controllers/soc_value.hpp"
 #include "dpem/dp.hpp"
 #include "dpem/dp/solver.hpp"
@@ -156,37 +158,59 @@ TEST(Compare, RefusesUnknownDuplicateAndInapplicableNames) {
   EXPECT_THROW(Compare(c.Context(), {"dp", "dp"}), std::invalid_argument);
   EXPECT_THROW(Compare(c.Context(), {"thermostat"}), std::invalid_argument);
   EXPECT_THROW(Compare(c.Context(), {}), std::invalid_argument);
-  ControllerParameters bad;
-  bad.shooting.upper = 0.1;  // below lower
+  ControllerSettings bad = BuiltinControllers().DefaultSettings();
+  bad.Get<ShootingOptions>("shooting").upper = 0.1;  // below lower
   EXPECT_THROW(Compare(c.Context(bad), {"ecms"}), std::invalid_argument);
 }
 
-TEST(Registry, ChecksNamesAndTakesNewEntries) {
+TEST(Registry, ChecksNamesAndAppliesByCapability) {
   ControllerRegistry r = BuiltinControllers();
-  EXPECT_EQ(r.Names(),
-            (std::vector<std::string>{"dp", "ecms", "aecms", "pmp", "rule", "thermostat"}));
-  EXPECT_EQ(r.NamesFor("parallel"),
-            (std::vector<std::string>{"dp", "ecms", "aecms", "pmp", "rule"}));
-  EXPECT_EQ(r.Check({"dp", "ecms"}, "parallel"), "");
-  EXPECT_NE(r.Check({"dp", "nope"}, "parallel").find("unknown controller 'nope'"),
-            std::string::npos);
-  EXPECT_NE(r.Check({"thermostat"}, "parallel").find("does not apply"), std::string::npos);
-  EXPECT_NE(r.Check({"ecms", "ecms"}, "parallel").find("twice"), std::string::npos);
-  // Another library plugs its controller in the same way (stochastic DP will).
-  r.Add({"constant", "a constant split", {}, [](const ControllerContext& c) {
-           PreparedController p;
-           p.controller = std::make_unique<EcmsController>(c.plant);
-           p.note = "test entry";
-           return p;
-         }});
-  EXPECT_EQ(r.Check({"dp", "constant"}, "parallel"), "");
+  EXPECT_EQ(r.Names(), (std::vector<std::string>{"dp", "ecms", "aecms", "pmp", "rule", "thermostat",
+                                                 "filter", "hysteresis", "cruise"}));
   const ParallelCase c("ece15", {26, 11});
-  const Comparison cmp = Compare(c.Context(), {"constant"}, r);
-  ASSERT_EQ(cmp.controllers.size(), 1u);
-  EXPECT_EQ(cmp.controllers[0].note, "test entry");
-  EXPECT_THROW(r.Add({"a,b", "", {}, r.Find("dp")->prepare}), std::invalid_argument);
-  EXPECT_THROW(r.Add({"x", "", {}, nullptr}), std::invalid_argument);
+  const ProblemCapabilities parallel = c.Capabilities();
+  EXPECT_EQ(r.NamesFor(parallel), (std::vector<std::string>{"dp", "ecms", "aecms", "pmp", "rule"}));
+  EXPECT_EQ(r.Check({"dp", "ecms"}, parallel), "");
+  EXPECT_NE(r.Check({"dp", "nope"}, parallel).find("unknown controller 'nope'"), std::string::npos);
+  // The thermostat needs a genset; the message says so.
+  const std::string thermostat = r.Check({"thermostat"}, parallel);
+  EXPECT_NE(thermostat.find("does not apply"), std::string::npos) << thermostat;
+  EXPECT_NE(thermostat.find("'genset'"), std::string::npos) << thermostat;
+  EXPECT_NE(r.Check({"ecms", "ecms"}, parallel).find("twice"), std::string::npos);
+  // Without the parallel trait the parallel rule does not apply, whatever the name.
+  ProblemCapabilities other = parallel;
+  other.problem = "other";
+  other.traits.clear();
+  EXPECT_EQ(r.NamesFor(other), (std::vector<std::string>{"dp", "ecms", "aecms", "pmp"}));
+  // With a genset's trait "rule" is the power follower, and the thermostat applies.
+  other.traits = {"genset"};
+  EXPECT_EQ(r.NamesFor(other),
+            (std::vector<std::string>{"dp", "ecms", "aecms", "pmp", "rule", "thermostat"}));
+  EXPECT_EQ(r.Find("rule", other)->sections[0]->table(), "follower");
+  EXPECT_EQ(r.Find("rule", parallel)->sections[0]->table(), "rule");
+  EXPECT_THROW(r.Add({"a,b", "", {}, {}, r.Find("dp")->prepare}), std::invalid_argument);
+  EXPECT_THROW(r.Add({"x", "", {}, {}, nullptr}), std::invalid_argument);
   EXPECT_EQ(SplitNames(" dp, ecms,,pmp "), (std::vector<std::string>{"dp", "ecms", "pmp"}));
+}
+
+TEST(Registry, DefaultSettingsHoldEveryTableOnceAndReadTomlBack) {
+  ControllerSettings s = BuiltinControllers().DefaultSettings();
+  EXPECT_EQ(s.Tables(),
+            (std::vector<std::string>{"ecms", "shooting", "aecms", "pmp", "rule", "follower",
+                                      "thermostat", "filter", "hysteresis", "cruise"}));
+  s.LoadString("[shooting]\nupper = 5.0\n[ecms]\nshoot = false\n", "test.toml");
+  EXPECT_EQ(s.Get<ShootingOptions>("shooting").upper, 5.0);
+  EXPECT_FALSE(s.Get<EcmsOptions>("ecms").shoot);
+  // What ToToml writes reads back to the same values (the registry serializes them).
+  ControllerSettings t = BuiltinControllers().DefaultSettings();
+  t.LoadString(s.ToToml(), "written.toml");
+  EXPECT_EQ(t.ToJson("shooting"), s.ToJson("shooting"));
+  EXPECT_EQ(t.ToJson("ecms")["shoot"], false);
+  EXPECT_THROW(s.LoadString("[ecms]\nequivalence = 2\n", "bad.toml"), problems::ConfigError);
+  EXPECT_THROW(s.Get<EcmsOptions>("shooting"), std::logic_error);
+  // A shared table has one set of values: ECMS and PMP shoot with the same bracket.
+  s.Get<ShootingOptions>("shooting").lower = 5.0;
+  EXPECT_NE(s.Validate().find("[shooting]"), std::string::npos) << s.Validate();
 }
 
 TEST(SocValue, IsTheSlopeOfTheInitialCostToGo) {

@@ -9,6 +9,7 @@
 #include "dpem/controllers/compare.hpp"
 #include "dpem/models/builtin_cycles.hpp"
 #include "dpem/problems/parallel_hev.hpp"
+#include "dpem/problems/series_hev.hpp"
 #include "dpem/sdp/compare_entry.hpp"
 
 namespace ctl = dpem::controllers;
@@ -30,7 +31,7 @@ struct NedcComparison {
 
   ctl::Comparison Run(const ctl::ControllerRegistry& registry) const {
     const ctl::ControllerContext context =
-        ctl::MakeContext(problem, cycle, dp_problem, options, ctl::ControllerParameters{});
+        ctl::MakeContext(problem, cycle, dp_problem, options, registry.DefaultSettings());
     return ctl::Compare(context, {"dp", "rule", "sdp"}, registry);
   }
 };
@@ -82,8 +83,17 @@ TEST(SdpCompare, TheEntryAppliesToTheParallelHevOnly) {
   const ctl::ControllerRegistry registry = sdp::ControllersWithSdp();
   const ctl::ControllerEntry* e = registry.Find("sdp");
   ASSERT_NE(e, nullptr);
-  EXPECT_TRUE(e->AppliesTo("parallel"));
-  EXPECT_FALSE(e->AppliesTo("series"));
-  EXPECT_NE(registry.Check({"dp", "sdp"}, "series"), "");
-  EXPECT_EQ(registry.Check({"dp", "sdp"}, "parallel"), "");
+  // By capability: the parallel drivetrain's trait, which the series HEV (a genset) lacks.
+  const models::Cycle cycle = models::BuiltinCycle("ece15");
+  const pr::ParallelHevProblem parallel;
+  const pr::SeriesHevProblem series;
+  const ctl::ProblemCapabilities p =
+      ctl::ProblemCapabilities::Of(parallel, parallel.Build(cycle, {26, 11}));
+  const ctl::ProblemCapabilities s =
+      ctl::ProblemCapabilities::Of(series, series.Build(cycle, {26, 11}));
+  EXPECT_TRUE(e->AppliesTo(p));
+  EXPECT_FALSE(e->AppliesTo(s));
+  EXPECT_NE(e->Missing(s).find("parallel_drivetrain"), std::string::npos) << e->Missing(s);
+  EXPECT_NE(registry.Check({"dp", "sdp"}, s), "");
+  EXPECT_EQ(registry.Check({"dp", "sdp"}, p), "");
 }

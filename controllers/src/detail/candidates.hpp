@@ -12,6 +12,14 @@
 
 namespace dpem::controllers::detail {
 
+// Signal `s` of candidate i.
+inline double Signal(const dp::StageEvaluation& e, int s, int64_t i) {
+  return e.signals[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)];
+}
+
+// The cheapest feasible candidate whose engine_on signal is `on`, -1 if there is none.
+int64_t CheapestWithEngine(const dp::StageEvaluation& e, int engine_on, bool on);
+
 // Index of a named signal of the problem's model, or -1.
 int SignalIndex(const dp::Problem& problem, const std::string& name);
 // The same; throws std::invalid_argument naming the controller and the missing signal.

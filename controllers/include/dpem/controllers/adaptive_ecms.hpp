@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dpem/controllers/plant.hpp"
+#include "dpem/controllers/registry.hpp"
 #include "dpem/dp/simulate.hpp"
 #include "dpem/problems/signals.hpp"
 
@@ -59,5 +60,8 @@ class AdaptiveEcmsController final : public dp::Controller {
   bool clamped_ = false;
   std::vector<double> factors_;
 };
+
+// "aecms" and its table [aecms]; needs a battery SOC and a fuel.
+ControllerEntry AdaptiveEcmsEntry();
 
 }  // namespace dpem::controllers

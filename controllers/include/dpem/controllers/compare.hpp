@@ -21,7 +21,8 @@ struct ComparedController {
   // backward sweep, 0 for the others). A preparation that failed
   // (DP infeasible) or a run that stopped has the status kInfeasible and its message.
   problems::Summary summary;
-  // 100 (F - F_dp) / F_dp with F the SOC-corrected fuel; NaN without a completed DP run.
+  // 100 (F - F_dp) / F_dp with F the SOC-corrected fuel (without a battery SOC: the fuel or the
+  // cost with the store's deviation valued); NaN without a completed DP run.
   double gap_to_dp_percent = std::numeric_limits<double>::quiet_NaN();
   double setup_seconds = 0.0;
   double run_seconds = 0.0;
@@ -60,30 +61,40 @@ struct Comparison {
   std::string soc_valuation = "fixed";
   double soc_value_kg_per_soc = std::numeric_limits<double>::quiet_NaN();
   double soc_correction_efficiency = std::numeric_limits<double>::quiet_NaN();
+  // The energy store's state name ("" without one) and the value DP's cost-to-go gives it, in
+  // cost per unit of the state (for a battery SOC: soc_value_kg_per_soc); NaN when not valued.
+  std::string store;
+  double store_value_per_unit = std::numeric_limits<double>::quiet_NaN();
+  // How reports name the cost: has_fuel, liquid_fuel, cost_name, cost_unit, cost_unit_size, as
+  // the problem's EnergyAccounting; soc: the store is a battery SOC.
+  problems::EnergyAccounting accounting;
+  bool soc = false;
 
   // The controller of that name, or null.
   const ComparedController* Find(const std::string& name) const;
   bool AllCompleted() const;
   // {problem, cycle, distance_km, soc_valuation, soc_value_kg_per_soc,
-  // soc_correction_efficiency, controllers: [...]}.
+  // soc_correction_efficiency, store, store_value_per_unit, controllers: [...]}.
   nlohmann::json ToJson() const;
-  // The table the command line prints: fuel (kg, l/100 km), final SOC, SOC-corrected fuel, gap
-  // to DP, engine starts, time; then one note per controller.
+  // The table the command line prints: fuel (kg, l/100 km; hydrogen kg/100 km), final SOC,
+  // SOC-corrected fuel, gap to DP, engine starts, time; without a fuel, the cost in its unit, the
+  // store's final state and the cost with its deviation valued; then one note per controller.
   std::string Table() const;
 };
 
 // Prepares and runs the named controllers in order (DP first is usual but not required). The
-// context's dp_problem, cycle and problem must be set. Throws std::invalid_argument when a name is
-// unknown, does not apply (ControllerRegistry::Check) or its parameters are bad.
+// context's dp_problem, cycle, problem and capabilities must be set (MakeContext). Throws
+// std::invalid_argument when a name is unknown, does not apply (ControllerRegistry::Check) or its
+// parameters are bad.
 Comparison Compare(const ControllerContext& context, const std::vector<std::string>& names,
                    const ControllerRegistry& registry = BuiltinControllers(),
                    const CompareOptions& options = {});
 
-// The context for a ready-made problem: the plant from it, its default DP options, the given
-// parameters. The pointers must outlive the comparison.
+// The context for a ready-made problem: its capabilities, the plant from it (when it has a
+// battery SOC), the DP options and the controllers' settings (a registry's DefaultSettings(),
+// perhaps loaded from a file). The pointers must outlive the comparison.
 ControllerContext MakeContext(const problems::PowertrainProblem& problem,
                               const models::Cycle& cycle, const dp::Problem& dp_problem,
-                              const dp::Options& dp_options,
-                              const ControllerParameters& parameters);
+                              const dp::Options& dp_options, ControllerSettings settings);
 
 }  // namespace dpem::controllers

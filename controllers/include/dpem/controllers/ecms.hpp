@@ -15,6 +15,7 @@
 #include <string>
 
 #include "dpem/controllers/plant.hpp"
+#include "dpem/controllers/registry.hpp"
 #include "dpem/dp/simulate.hpp"
 #include "dpem/problems/signals.hpp"
 
@@ -29,6 +30,9 @@ struct EcmsOptions {
   // charges the battery's internal losses to the electric path) or "battery_power" (the power at
   // the terminals, as in much of the literature).
   std::string battery_signal = problems::signals::kBatteryChemicalPower;
+  // For the comparison's preparation: shoot s so that the final SOC meets the target (not
+  // causal); false runs the given factor. The controller itself does not read it.
+  bool shoot = true;
 
   // Describes the first bad field by name, or returns "".
   std::string Validate() const;
@@ -54,5 +58,8 @@ class EcmsController final : public dp::Controller {
   const dp::Problem* problem_ = nullptr;
   int power_signal_ = -1;
 };
+
+// "ecms", its table [ecms] and the [shooting] it shares with PMP; needs a battery SOC and a fuel.
+ControllerEntry EcmsEntry();
 
 }  // namespace dpem::controllers

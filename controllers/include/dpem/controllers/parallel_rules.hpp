@@ -24,6 +24,7 @@
 #include <string>
 
 #include "dpem/controllers/plant.hpp"
+#include "dpem/controllers/registry.hpp"
 #include "dpem/dp/simulate.hpp"
 
 namespace dpem::controllers {
@@ -69,5 +70,9 @@ class ParallelRuleController final : public dp::Controller {
   int engine_on_ = -1, engine_torque_ = -1, battery_power_ = -1, wheel_power_ = -1,
       vehicle_speed_ = -1;
 };
+
+// "rule" for a parallel drivetrain, its table [rule]; needs a battery SOC, a fuel, the trait
+// parallel_drivetrain and the signals it reads.
+ControllerEntry ParallelRuleEntry();
 
 }  // namespace dpem::controllers

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "dpem/controllers/plant.hpp"
+#include "dpem/controllers/registry.hpp"
 #include "dpem/dp/simulate.hpp"
 
 namespace dpem::controllers {
@@ -31,6 +32,9 @@ struct PmpOptions {
   double initial_equivalence_factor = 2.5;
   // Half step (in SOC) of the central difference that gives the co-state dynamics, > 0.
   double soc_step = 1e-4;
+  // For the comparison's preparation: shoot the initial co-state (not causal); false runs the
+  // given one. The controller itself does not read it.
+  bool shoot = true;
 
   // Describes the first bad field by name, or returns "".
   std::string Validate() const;
@@ -68,5 +72,8 @@ class PmpController final : public dp::Controller {
   std::vector<double> u_, shifted_;
   std::vector<double> costates_;
 };
+
+// "pmp", its table [pmp] and the [shooting] it shares with ECMS; needs a battery SOC and a fuel.
+ControllerEntry PmpEntry();
 
 }  // namespace dpem::controllers

@@ -1,8 +1,10 @@
 // The controllers by name, so that a comparison (the command line's `dpem compare`) runs any set
-// of them uniformly: each entry prepares its controller for a problem on a cycle (DP solves its
-// backward sweep, ECMS and PMP shoot their factor, the rules only read their thresholds), and the
-// comparison then runs every prepared controller through the same dp::Simulate. Other libraries
-// add their own (stochastic DP: `sdp`) with ControllerRegistry::Add.
+// of them uniformly: each entry states what it needs of a problem (capabilities.hpp), owns the
+// parameter tables it reads (settings.hpp), and prepares its controller for a problem on a cycle
+// (DP solves its backward sweep, ECMS and PMP shoot their factor, the rules only read their
+// thresholds); the comparison then runs every prepared controller through the same dp::Simulate.
+// A controller is added by its own files and one registration line: BuiltinControllers() here,
+// or ControllerRegistry::Add from another library (stochastic DP: `sdp`) or a user's program.
 #pragma once
 
 #include <cstdint>
@@ -13,8 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "dpem/controllers/controller_parameters.hpp"
+#include "dpem/controllers/capabilities.hpp"
 #include "dpem/controllers/plant.hpp"
+#include "dpem/controllers/settings.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
 #include "dpem/dp/simulate.hpp"
@@ -30,9 +33,14 @@ struct ControllerContext {
   const problems::PowertrainProblem* problem = nullptr;  // the ready-made problem
   const models::Cycle* cycle = nullptr;                  // the cycle it was built on
   const dp::Problem* dp_problem = nullptr;               // the problem on that cycle
-  Plant plant;                                           // MakePlant(problem, dp_problem)
-  dp::Options dp_options;           // for DP and DP-based controllers (the problem's defaults)
-  ControllerParameters parameters;  // every built-in controller's parameters
+  // MakePlant(problem, dp_problem) when the problem has a battery SOC; else soc_state = -1 (the
+  // controllers that need one do not apply).
+  Plant plant;
+  // What the problem offers (ProblemCapabilities::Of(*problem, *dp_problem)).
+  ProblemCapabilities capabilities;
+  dp::Options dp_options;  // for DP and DP-based controllers (the problem's defaults)
+  // The controllers' parameter tables (ControllerRegistry::DefaultSettings, then a user's file).
+  ControllerSettings settings;
   // Called between the runs of a preparation (the shooting of ECMS and PMP); may throw to stop
   // it, as the command line does for SIGINT and Python for Ctrl-C. Empty: not called.
   std::function<void()> check_interrupt;
@@ -65,35 +73,49 @@ struct PreparedController {
 struct ControllerEntry {
   std::string name;         // as on the command line: lower case, no commas
   std::string description;  // one line
-  // Names of the problems it applies to; empty: every problem with a battery.
-  std::vector<std::string> problems;
+  // What it needs of a problem. Several entries may share a name with different needs (the
+  // "rule" of a parallel HEV and of a series one): the first that applies is used.
+  ControllerNeeds needs;
+  // The parameter tables it reads, with their defaults.
+  std::vector<std::shared_ptr<const ParameterSection>> sections;
   // Prepares the controller; throws std::invalid_argument for bad parameters.
   std::function<PreparedController(const ControllerContext&)> prepare;
 
-  bool AppliesTo(const std::string& problem) const;
+  // "" when it applies, else why not.
+  std::string Missing(const ProblemCapabilities& problem) const { return needs.Missing(problem); }
+  bool AppliesTo(const ProblemCapabilities& problem) const { return Missing(problem).empty(); }
 };
 
 class ControllerRegistry {
  public:
-  // Adds an entry, replacing one of the same name. Throws std::invalid_argument for an empty or
-  // malformed name or a missing prepare function.
+  // Adds an entry, replacing one of the same name and the same needs. Throws
+  // std::invalid_argument for an empty or malformed name or a missing prepare function.
   void Add(ControllerEntry entry);
-  // The entry of that name, or null.
+  // The first entry of that name that applies to the problem; null when none does.
+  const ControllerEntry* Find(const std::string& name, const ProblemCapabilities& problem) const;
+  // The first entry of that name, whatever it needs; null for an unknown name.
   const ControllerEntry* Find(const std::string& name) const;
+  // The distinct names, in registration order.
   std::vector<std::string> Names() const;
   // The names of the entries that apply to a problem, in registration order.
-  std::vector<std::string> NamesFor(const std::string& problem) const;
+  std::vector<std::string> NamesFor(const ProblemCapabilities& problem) const;
   const std::vector<ControllerEntry>& entries() const { return entries_; }
-  // "" when every name is known, unique and applies to the problem; else a message naming the
-  // first bad one and listing those that apply.
-  std::string Check(const std::vector<std::string>& names, const std::string& problem) const;
+  // "" when every name is known and unique; else a message naming the first bad one.
+  std::string CheckNames(const std::vector<std::string>& names) const;
+  // CheckNames, and that each applies to the problem; else a message naming the first bad one,
+  // what it needs, and those that apply.
+  std::string Check(const std::vector<std::string>& names,
+                    const ProblemCapabilities& problem) const;
+  // Every entry's tables with their defaults, in registration order.
+  ControllerSettings DefaultSettings() const;
 
  private:
   std::vector<ControllerEntry> entries_;
 };
 
 // dp, ecms, aecms, pmp, rule (parallel: electric launch and load-point shifting; series: the power
-// follower), thermostat (series).
+// follower), thermostat (series), filter (battery and supercapacitor), hysteresis (an engine
+// on/off by its energy store: the flywheel hybrid), cruise (constant speed over a route).
 ControllerRegistry BuiltinControllers();
 
 // Splits "dp,ecms, pmp" into names (empty pieces dropped).

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "dpem/controllers/plant.hpp"
+#include "dpem/controllers/registry.hpp"
 #include "dpem/dp/simulate.hpp"
 
 namespace dpem::controllers {
@@ -82,5 +83,10 @@ class PowerFollowerController final : public dp::Controller {
   const dp::Problem* problem_ = nullptr;
   int engine_on_ = -1, battery_power_ = -1;
 };
+
+// "rule" for a genset (the power follower, its table [follower]) and "thermostat" (its table
+// [thermostat]); both need a battery SOC, a fuel, the trait genset and the signals they read.
+ControllerEntry PowerFollowerEntry();
+ControllerEntry ThermostatEntry();
 
 }  // namespace dpem::controllers

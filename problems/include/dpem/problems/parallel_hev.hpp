@@ -29,17 +29,17 @@ struct ParallelHevParams {
   MachineConfig motor;
   BatteryConfig battery;
   SocConfig soc;
-  double split_min = -1.0;        // lowest torque split (u < 0 charges from the engine)
-  double split_max = 1.0;         // highest torque split (1 = electric only)
-  int state_points = 201;         // default SOC grid points
-  int input_points = 41;          // default torque-split points
-  bool engine_state = false;      // add the engine on/off state (start costs; a 2-state problem)
-  double start_fuel = 0.3e-3;     // kg per start when engine_state is on
-  bool gear_state = false;        // add the previous gear as a state (with gear_choice = "dp")
-  double shift_penalty = 1e-5;    // kg of fuel per gear change when gear_state is on
-  double auxiliary_power = 0.0;   // W, from the battery
+  double split_min = -1.0;       // lowest torque split (u < 0 charges from the engine)
+  double split_max = 1.0;        // highest torque split (1 = electric only)
+  int state_points = 201;        // default SOC grid points
+  int input_points = 41;         // default torque-split points
+  bool engine_state = false;     // add the engine on/off state (start costs; a 2-state problem)
+  double start_fuel = 0.3e-3;    // kg per start when engine_state is on
+  bool gear_state = false;       // add the previous gear as a state (with gear_choice = "dp")
+  double shift_penalty = 1e-5;   // kg of fuel per gear change when gear_state is on
+  double auxiliary_power = 0.0;  // W, from the battery
   double soc_correction_efficiency = 0.3;
-  double step = 1.0;              // s, the cycle is resampled to it when it differs
+  double step = 1.0;  // s, the cycle is resampled to it when it differs
 };
 
 class ParallelHevProblem final : public PowertrainProblem {
@@ -63,6 +63,7 @@ class ParallelHevProblem final : public PowertrainProblem {
   dp::Problem BuildStages(const models::Array& speed, const models::Array& acceleration,
                           const models::Array& grade, const GridSettings& grids) const;
   EnergyAccounting Accounting() const override;
+  std::vector<std::string> Traits() const override;
   dp::Options DefaultOptions() const override;
   EngineEfficiencyMap EngineMap() const override;
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -54,6 +55,9 @@ class ParameterSet {
   double NumberValue(const std::string& key) const;
   // Every parameter with its current value, unit, range and description.
   std::string ToToml() const;
+  // The current values of the keys of one table ("" for all), by their name within it; a
+  // non-finite number is null (JSON has no infinity).
+  nlohmann::json ToJson(const std::string& table = "") const;
 
   // The file a Path value names: "data:" prefix, absolute, or relative to base_dir.
   static std::filesystem::path Resolve(const std::string& value,

@@ -33,6 +33,22 @@ struct EnergyAccounting {
   // Efficiency with which fuel energy becomes stored electric energy in this powertrain (stated
   // in the summary next to the corrected fuel).
   double soc_correction_efficiency = 0.3;
+  // The fuel is a liquid whose volume reports give (l/100 km); false (hydrogen): mass per
+  // distance (kg/100 km) instead.
+  bool liquid_fuel = true;
+  // The energy store among the states when it is not a battery's SOC (the flywheel's speed, the
+  // supercapacitor's voltage); -1: the SOC, if any. A comparison values the store's final
+  // deviation at DP's marginal value.
+  int storage_state = -1;
+  // What the DP minimizes when it is not a fuel: its name and unit for reports, and the size of
+  // that unit in the cost's own (1e3: a cost in J reported in kJ). Empty name: the fuel above.
+  std::string cost_name;
+  std::string cost_unit;
+  double cost_unit_size = 1.0;
+
+  bool has_fuel() const { return cost_name.empty(); }
+  // storage_state, else soc_state: -1 without an energy store.
+  int StoreState() const { return storage_state >= 0 ? storage_state : soc_state; }
 };
 
 // A figure of merit of one problem that the common summary does not carry (hydrogen per
@@ -74,6 +90,10 @@ class PowertrainProblem {
   // The engine's efficiency map with its full-load curve, for the comparison's plots; empty for
   // a problem without an engine (the default). Throws as Build does for inconsistent parameters.
   virtual EngineEfficiencyMap EngineMap() const { return {}; }
+
+  // What the problem offers controllers beyond its states and signals (problems/traits.hpp): the
+  // architecture a rule-based strategy is written for ("parallel_drivetrain", "genset").
+  virtual std::vector<std::string> Traits() const { return {}; }
 
   // The problem's own figures of a trajectory of its dp::Problem on `cycle`; none by default.
   virtual std::vector<Figure> Figures(const models::Cycle& /*cycle*/,

@@ -74,6 +74,7 @@ class SeriesHevProblem final : public PowertrainProblem {
   ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
+  std::vector<std::string> Traits() const override;
   dp::Options DefaultOptions() const override;
   EngineEfficiencyMap EngineMap() const override;
 

@@ -24,8 +24,8 @@ struct Summary {
   double distance_km = 0.0;
   double fuel_kg = 0.0;
   double fuel_l_per_100km = 0.0;
-  double initial_soc = 0.0;  // NaN without a battery
-  double final_soc = 0.0;    // NaN without a battery
+  double initial_soc = 0.0;                                 // NaN without a battery
+  double final_soc = 0.0;                                   // NaN without a battery
   std::vector<std::pair<std::string, double>> final_state;  // every state by name
   bool final_state_in_box = false;
   double soc_corrected_fuel_kg = 0.0;
@@ -33,6 +33,12 @@ struct Summary {
   double soc_correction_efficiency = 0.0;
   double electric_energy_kj = 0.0;  // net energy out of the battery terminals, sum P_b h
   int engine_starts = 0;
+  // The sum of the stage costs, the DP's objective without the terminal cost, in the model's cost
+  // unit (kg of fuel, J of battery losses, ...: EnergyAccounting::cost_name); and the same with
+  // the energy store's final deviation valued (for a battery SOC as the SOC-corrected fuel is;
+  // a comparison values any store at DP's marginal value).
+  double cost = 0.0;
+  double corrected_cost = 0.0;
   std::vector<Figure> figures;  // PowertrainProblem::Figures: the problem's own
 
   double solve_time_s = 0.0;  // backward + forward (a controller: its run time)
