@@ -103,7 +103,11 @@ double CruiseController::TargetSpeed(int k) const {
   const double s = (k + 1) * step_;
   const double a = options_.acceleration;
   const double ramp = std::sqrt(2.0 * a * std::max(0.0, std::min(s, route_length_ - s)));
-  return std::min(cruise_speed_, ramp);
+  double target = std::min(cruise_speed_, ramp);
+  // A lower limit along the route (the problem's per-stage bounds) caps the profile.
+  const Eigen::MatrixXd& upper = problem_->state_upper;
+  if (upper.rows() > k + 1) target = std::min(target, upper(k + 1, speed_state_));
+  return target;
 }
 
 bool CruiseController::Decide(const dp::Stage& stage, std::span<const double> x,

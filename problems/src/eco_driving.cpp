@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "detail/eco_driving_model.hpp"
 #include "detail/electric_traction.hpp"
@@ -53,21 +55,27 @@ double SpeedLimit(const EcoDrivingParams& p, const models::Cycle& cycle) {
   return p.speed_limit > 0.0 ? p.speed_limit : cycle.MaxSpeed();
 }
 
-// Cruising at `speed` between a launch and a stop at `acceleration`: at each step the force that
-// reaches the profile's speed at the step's end (the step's equation solved for F).
+// Cruising at `speed` between a launch and a stop at `acceleration`, below the route's limits:
+// at each step the force that reaches the profile's speed at the step's end (the step's equation
+// solved for F).
 class ConstantSpeed final : public dp::Controller {
  public:
   ConstantSpeed(const detail::EcoDrivingModel& model, double speed, double acceleration,
-                double distance)
-      : model_(model), speed_(speed), acceleration_(acceleration), distance_(distance) {}
+                double distance, const Eigen::MatrixXd& upper)
+      : model_(model),
+        speed_(speed),
+        acceleration_(acceleration),
+        distance_(distance),
+        upper_(upper) {}
   std::string name() const override { return "constant speed"; }
   bool Decide(const dp::Stage& stage, std::span<const double> x, dp::StageEvaluator&,
               std::span<double> u) override {
     const double s = (stage.k + 1) * stage.h;
     const double ramp = std::sqrt(2.0 * acceleration_ * std::max(0.0, std::min(s, distance_ - s)));
-    const double target = stage.k + 1 == static_cast<int>(std::lround(distance_ / stage.h))
-                              ? 0.0
-                              : std::min(speed_, ramp);
+    double target = stage.k + 1 == static_cast<int>(std::lround(distance_ / stage.h))
+                        ? 0.0
+                        : std::min(speed_, ramp);
+    if (upper_.rows() > stage.k + 1) target = std::min(target, upper_(stage.k + 1, 0));
     const double v = x[0];
     u[0] = model_.Resistance(v, stage.w[0]) +
            model_.effective_mass() * (target * target - v * v) / (2.0 * stage.h);
@@ -77,6 +85,7 @@ class ConstantSpeed final : public dp::Controller {
  private:
   const detail::EcoDrivingModel& model_;
   double speed_, acceleration_, distance_;
+  const Eigen::MatrixXd& upper_;  // the per-stage state bounds (empty: none)
 };
 
 double Energy(const dp::Trajectory& t) {
@@ -114,6 +123,22 @@ ParameterSet EcoDrivingProblem::Parameters() {
            "Arrival between the cycle's duration less this and the duration");
   s.Number("route.final_speed", &p.final_speed, 0.0, 100.0, "m/s",
            "Highest speed at the end of the route");
+  s.NumberList("route.limit_positions", &p.limit_positions, 0.0, 1e7, 0, 10000, "m",
+               "Where lower speed limits begin along the route (increasing; empty: none)");
+  s.NumberList("route.limit_speeds", &p.limit_speeds, 0.1, 100.0, 0, 10000, "m/s",
+               "The speed limit from each position on, one per position");
+  s.Check("route", [&p] {
+    if (p.limit_positions.size() != p.limit_speeds.size()) {
+      throw std::invalid_argument(
+          "route.limit_speeds: one speed per position of route.limit_positions");
+    }
+    for (std::size_t i = 1; i < p.limit_positions.size(); ++i) {
+      if (!(p.limit_positions[i] > p.limit_positions[i - 1])) {
+        throw std::invalid_argument("route.limit_positions[" + std::to_string(i) +
+                                    "]: the positions must increase");
+      }
+    }
+  });
   s.Section("control", "The DP's stages, states, input and grids.");
   s.Number("control.distance_step", &p.distance_step, 0.1, 1e5, "m",
            "Stage length (the route is cut into equal steps of about this)");
@@ -126,6 +151,8 @@ ParameterSet EcoDrivingProblem::Parameters() {
            "Electric auxiliary load while driving");
   s.Number("control.baseline_acceleration", &p.baseline_acceleration, 0.01, 10.0, "m/s^2",
            "Launch and stop of the constant-speed baseline");
+  s.Number("control.time_price", &p.time_price, 0.0, 1e7, "J/s",
+           "Price on travel time added to the energy cost (0: energy alone)");
   return s;
 }
 
@@ -176,6 +203,20 @@ dp::Problem EcoDrivingProblem::Build(const models::Cycle& cycle, const GridSetti
   problem.final_lower = Eigen::Vector2d(0.0, route.duration - p.time_window);
   problem.final_upper = Eigen::Vector2d(p.final_speed, route.duration);
   problem.initial_state = Eigen::Vector2d(0.0, 0.0);
+  if (!p.limit_positions.empty()) {
+    // The limit at each node's position: the last one that has begun there.
+    problem.state_lower = Eigen::MatrixXd::Zero(route.stages + 1, 2);
+    problem.state_upper.resize(route.stages + 1, 2);
+    for (int k = 0; k <= route.stages; ++k) {
+      const double position = k * route.step;
+      double v = limit;
+      for (std::size_t i = 0; i < p.limit_positions.size(); ++i) {
+        if (p.limit_positions[i] <= position + 1e-9) v = std::min(limit, p.limit_speeds[i]);
+      }
+      problem.state_upper(k, 0) = v;
+      problem.state_upper(k, 1) = route.duration;
+    }
+  }
   return problem;
 }
 
@@ -203,7 +244,7 @@ EcoDrivingResult EcoDrivingProblem::ConstantSpeedBaseline(const models::Cycle& c
   const auto& model = static_cast<const detail::EcoDrivingModel&>(*problem.model);
   const double distance = problem.h * problem.num_stages;
   auto run = [&](double speed) {
-    ConstantSpeed policy(model, speed, p.baseline_acceleration, distance);
+    ConstantSpeed policy(model, speed, p.baseline_acceleration, distance, problem.state_upper);
     return dp::Simulate(problem, policy);
   };
   // The arrival time falls as the cruising speed rises: bisection between a crawl and the limit.

@@ -42,7 +42,8 @@ EcoDrivingModel::EcoDrivingModel(const EcoDrivingParams& p)
       eta_(p.reduction_efficiency),
       motor_(p.motor.Make()),
       battery_(p.battery.Make()),
-      auxiliary_power_(p.auxiliary_power) {
+      auxiliary_power_(p.auxiliary_power),
+      time_price_(p.time_price) {
   const models::BatteryParameters& b = battery_.parameters();
   ocv_ = b.open_circuit_voltage(0.5);
   r_dis_ = b.discharge_resistance(0.5);
@@ -113,7 +114,7 @@ void EcoDrivingModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs)
   for (Eigen::Index p = 0; p < n; ++p) {
     pairs.x_next[0][p] = s.v_next(p);
     pairs.x_next[1][p] = t[p] + s.dt(p);
-    pairs.cost[p] = ocv_ * s.battery_current(p) * s.dt(p);
+    pairs.cost[p] = ocv_ * s.battery_current(p) * s.dt(p) + time_price_ * s.dt(p);
     pairs.feasible[p] = s.moves(p) && s.motor_ok(p) && s.battery_ok(p);
   }
   if (pairs.signals == nullptr) return;

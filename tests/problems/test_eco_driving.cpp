@@ -205,4 +205,55 @@ TEST(EcoDriving, RegisteredAndItsConfigReadsBackAndBadValuesNameTheirKey) {
   dpem::test::ExpectConfigError("eco-driving", "[route]\nspeed_limit = 5.0\n", "route.speed_limit");
   dpem::test::ExpectConfigError("eco-driving", "[control]\ndistance_step = -1.0\n",
                                 "control.distance_step");
+  dpem::test::ExpectConfigError("eco-driving", "[route]\nlimit_positions = [500.0]\n",
+                                "route.limit_speeds");
+  dpem::test::ExpectConfigError(
+      "eco-driving", "[route]\nlimit_positions = [500.0, 100.0]\nlimit_speeds = [5.0, 6.0]\n",
+      "key 'route.limit_positions', element 2");
+}
+
+TEST(EcoDriving, LowerLimitsAlongTheRouteHoldAtEveryNodeAndCostEnergy) {
+  // The ECE-15's 1 km in 195 s with 15 km/h from 500 m on: the first half must be driven faster.
+  const models::Cycle cycle = models::Ece15Cycle();
+  pr::EcoDrivingParams limited = pr::LeafEcoDriving();
+  limited.limit_positions = {500.0};
+  limited.limit_speeds = {15.0 / 3.6};
+  const Solved free = SolveEco(cycle, pr::LeafEcoDriving());
+  const Solved s = SolveEco(cycle, limited);
+  ASSERT_TRUE(free.solution.ok()) << free.solution.message;
+  ASSERT_TRUE(s.solution.ok()) << s.solution.message;
+  const dp::Trajectory& t = s.solution.trajectory;
+  const double step = s.dp_problem.h;
+  bool slowed = false;
+  for (int k = 0; k <= t.num_stages(); ++k) {
+    if (k * step >= 500.0 - 1e-9) {
+      EXPECT_LE(t.states(k, 0), 15.0 / 3.6 + 1e-9) << "node " << k;
+    }
+    slowed = slowed || (k * step < 500.0 && t.states(k, 0) > 15.0 / 3.6 + 0.5);
+  }
+  EXPECT_TRUE(slowed) << "the first half is driven faster than the limit of the second";
+  EXPECT_GT(s.solution.cost, free.solution.cost);
+  // Cruising below the same limits, through the same simulation.
+  const pr::EcoDrivingResult base =
+      s.problem.ConstantSpeedBaseline(cycle, t.states(t.num_stages(), 1));
+  ASSERT_TRUE(base.completed) << base.message;
+  EXPECT_LE(s.solution.cost / 1e3, base.energy_kj * 1.01);
+}
+
+TEST(EcoDriving, APriceOnTimeIsPaidPerSecondAndArrivesEarlier) {
+  // A wide window (95 to 195 s): without a price the DP takes its time; with 3 kW per second of
+  // travel it arrives earlier, and its cost is the energy plus the price times the travel time.
+  const models::Cycle cycle = models::Ece15Cycle();
+  pr::EcoDrivingParams p = pr::LeafEcoDriving();
+  p.time_window = 100.0;
+  const Solved slow = SolveEco(cycle, p);
+  p.time_price = 3000.0;
+  const Solved fast = SolveEco(cycle, p);
+  ASSERT_TRUE(slow.solution.ok()) << slow.solution.message;
+  ASSERT_TRUE(fast.solution.ok()) << fast.solution.message;
+  const dp::Trajectory& t = fast.solution.trajectory;
+  const double arrival = t.states(t.num_stages(), 1);
+  EXPECT_LT(arrival, slow.solution.trajectory.states(t.num_stages(), 1) - 5.0);
+  EXPECT_NEAR(fast.solution.cost, Energy(t) + 3000.0 * arrival, 1e-9 * fast.solution.cost);
+  EXPECT_NEAR(slow.solution.cost, Energy(slow.solution.trajectory), 1e-9 * slow.solution.cost);
 }

@@ -36,6 +36,7 @@ class EcoDrivingModel final : public dp::Model {
   models::Battery battery_;
   double ocv_, r_dis_, r_chg_;
   double auxiliary_power_;
+  double time_price_;  // J per s
   double effective_mass_;
 };
 

@@ -1,10 +1,11 @@
 // Cruising at one constant speed over a route (the baseline of eco-driving, Guzzella &
 // Sciarretta, case study 5): a problem whose stage is a distance step, with the states `speed`
 // and `time`, drives a launch at `acceleration` up to the cruising speed, holds it, and stops at
-// the same deceleration at the end of the route. At each step it finds the input (the wheel
-// force) that reaches the profile's speed at the step's end by bisection on the model itself,
-// so it needs no knowledge of the vehicle. Its speed is shot (not causal: whole runs of the
-// route) so that it arrives at the time state's final box lower end plus `arrival` of its width.
+// the same deceleration at the end of the route, below the route's per-stage speed bounds. At each
+// step it finds the input (the wheel force) that reaches the profile's speed at the step's end by
+// bisection on the model itself, so it needs no knowledge of the vehicle. Its speed is shot (not
+// causal: whole runs of the route) so that it arrives at the time state's final box lower end plus
+// `arrival` of its width.
 #pragma once
 
 #include <span>

@@ -15,7 +15,9 @@
 //   motor      at the mean speed: w_m = gamma (v_k + v_k+1) / (2 r_w), T_m = F r_w / (gamma eta)
 //              driving; braking, the motor takes what its generating limits allow
 //              (T_m = max(F r_w eta / gamma, T_min)), the friction brakes the rest
-//   battery    P_b = P_m + P_aux; the cost is its chemical energy U_oc I dt (J)
+//   battery    P_b = P_m + P_aux; the cost is its chemical energy U_oc I dt (J), plus a price
+//              on time where one is set (time_price dt)
+//   limits     the speed limit of the route, and lower ones along it (per-stage state bounds)
 //
 // Final box: v_N <= final_speed, t_N in [T - window, T]. The reference figure is the energy saved
 // against cruising at one constant speed, with the same launch and stop at a given acceleration,
@@ -23,6 +25,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dpem/models/cycle.hpp"
 #include "dpem/problems/component_config.hpp"
@@ -36,11 +39,18 @@ struct EcoDrivingParams {
   double reduction_efficiency = 0.97;
   MachineConfig motor;
   BatteryConfig battery;
-  double auxiliary_power = 300.0;      // W from the battery while driving
-  double distance_step = 50.0;         // m, the stage length (the route is cut into equal steps)
-  double speed_limit = 0.0;            // m/s along the whole route; 0: the cycle's highest speed
-  double time_window = 30.0;           // s: arrival in [T - window, T], T the cycle's duration
-  double final_speed = 5.0;            // m/s, the highest speed at the end of the route
+  double auxiliary_power = 300.0;  // W from the battery while driving
+  double distance_step = 50.0;     // m, the stage length (the route is cut into equal steps)
+  double speed_limit = 0.0;        // m/s along the whole route; 0: the cycle's highest speed
+  double time_window = 30.0;       // s: arrival in [T - window, T], T the cycle's duration
+  double final_speed = 5.0;        // m/s, the highest speed at the end of the route
+  // Speed limits along the route, below speed_limit: from limit_positions[i] (m from the start,
+  // increasing) on, limit_speeds[i] (m/s) holds, until the next position. Empty: none.
+  std::vector<double> limit_positions;
+  std::vector<double> limit_speeds;
+  // A price on time (J per s of travel, as the cost's energy): the DP minimizes energy + price
+  // times the travel time; 0: energy alone, the arrival held by the time window.
+  double time_price = 0.0;
   int speed_points = 81;               // speed grid points, 0 .. speed_limit
   int time_points = 241;               // time grid points, 0 .. T
   int force_points = 41;               // force grid points, -F_max .. F_max
