@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "dpem/version.hpp"
+
 namespace dpem::controllers {
 
 namespace {
@@ -91,7 +93,9 @@ bool Comparison::AllCompleted() const {
 nlohmann::json Comparison::ToJson() const {
   nlohmann::json list = nlohmann::json::array();
   for (const ComparedController& c : controllers) list.push_back(c.ToJson());
-  return {{"problem", problem},
+  return {{"schema_version", problems::kSummarySchemaVersion},
+          {"dpem_version", kVersion},
+          {"problem", problem},
           {"cycle", cycle},
           {"distance_km", distance_km},
           {"soc_valuation", soc_valuation},

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "dpem/problems/signals.hpp"
+#include "dpem/version.hpp"
 
 namespace dpem::problems {
 
@@ -170,6 +171,8 @@ std::string Summary::StatusName() const {
 
 nlohmann::json Summary::ToJson() const {
   nlohmann::json j;
+  j["schema_version"] = kSummarySchemaVersion;
+  j["dpem_version"] = kVersion;
   j["status"] = StatusName();
   j["message"] = message;
   j["problem"] = problem;

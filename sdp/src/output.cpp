@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "dpem/problems/output.hpp"
+#include "dpem/problems/summary.hpp"
+#include "dpem/version.hpp"
 
 namespace dpem::sdp {
 
@@ -90,6 +92,8 @@ nlohmann::json StatisticsJson(const SdpResult& r) {
   const SdpTrainOptions& o = r.options;
   const SdpSettings& st = o.problem;
   nlohmann::json j;
+  j["schema_version"] = problems::kSummarySchemaVersion;
+  j["dpem_version"] = kVersion;
   j["status"] = ToString(r.solution.status);
   j["message"] = r.solution.message;
   j["method"] = r.solution.method;

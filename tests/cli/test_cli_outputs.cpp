@@ -84,6 +84,29 @@ TEST_F(CliOutputs, TheSummaryRecordsTheGridActuallyUsed) {
   EXPECT_EQ(o["boundary"], "line");
 }
 
+TEST_F(CliOutputs, EverySummaryJsonCarriesItsSchemaAndTheVersionThatWroteIt) {
+  // solve, compare (the comparison and each controller's entry) and the stochastic DP.
+  const fs::path solve = dir_ / "solve", compare = dir_ / "compare", sdp = dir_ / "sdp";
+  ASSERT_EQ(Dpem("solve parallel --cycle ece15 " + std::string(kFast) + " --out " + solve.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(Dpem("compare parallel --cycle ece15 --controllers dp,rule --no-plots " +
+                 std::string(kFast) + " --out " + compare.string())
+                .exit_code,
+            0);
+  std::vector<nlohmann::json> summaries = {ReadJson(solve / "summary.json"),
+                                           ReadJson(compare / "summary.json")};
+  summaries.push_back(summaries[1]["controllers"][1]);
+  const CliRun s = Dpem("sdp parallel --cycle ece15 -q --out " + sdp.string());
+  if (s.exit_code == 0) summaries.push_back(ReadJson(sdp / "summary.json"));
+  const std::string version = Dpem("--version").out;
+  for (const nlohmann::json& j : summaries) {
+    EXPECT_EQ(j["schema_version"], 1) << j.dump().substr(0, 200);
+    ASSERT_TRUE(j["dpem_version"].is_string());
+    EXPECT_NE(version.find(j["dpem_version"].get<std::string>()), std::string::npos) << version;
+  }
+}
+
 struct Freer {
   void operator()(matvar_t* v) const { Mat_VarFree(v); }
 };

@@ -14,6 +14,11 @@
 
 namespace dpem::problems {
 
+// The layout of summary.json: raised when a key changes meaning or goes (new keys leave it), so
+// that readers of stored results can tell what they hold. Every summary.json carries it and the
+// dpem version that wrote it (`schema_version`, `dpem_version`).
+inline constexpr int kSummarySchemaVersion = 1;
+
 struct Summary {
   std::string controller = "dp";
   std::string problem;
