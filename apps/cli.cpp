@@ -7,6 +7,7 @@
 
 #include "dpem/models/cycle_registry.hpp"
 #include "dpem/models/data_error.hpp"
+#include "run_file.hpp"
 
 namespace dpem::cli {
 
@@ -30,6 +31,7 @@ models::Cycle LoadCycle(const std::string& spec, const std::string& mat_vars) {
 }
 
 std::unique_ptr<problems::PowertrainProblem> LoadProblem(const SolveFlags& flags) {
+  if (!flags.run_file.empty()) return LoadRunFile(flags.run_file, RunFileRegistry()).problem;
   try {
     std::unique_ptr<problems::PowertrainProblem> p = problems::MakeProblem(flags.problem);
     if (!flags.config.empty()) p->LoadConfig(flags.config);
@@ -54,6 +56,10 @@ dp::Problem BuildOrThrow(const problems::PowertrainProblem& problem, const model
 
 dp::Options MakeOptions(const problems::PowertrainProblem& problem, const SolveFlags& flags) {
   dp::Options o = problem.DefaultOptions();
+  // A run file's [solver] over the problem's defaults; the flags over both.
+  if (!flags.run_file.empty()) {
+    o = LoadRunFile(flags.run_file, RunFileRegistry()).values.solver.ApplyTo(o);
+  }
   // "" keeps the problem's default; CLI11 has checked the spellings.
   if (auto v = dp::FromString<dp::Interpolation>(flags.interpolation)) o.interpolation = *v;
   if (auto v = dp::FromString<dp::ForwardMode>(flags.forward)) o.forward = *v;

@@ -43,13 +43,16 @@ struct SolveFlags {
   int exact_final_stages = -1;  // -1 = the default
   int threads = 0;
   std::string out;
-  std::string max_memory;  // "" = the memory available when the run starts
+  std::string max_memory;         // "" = the memory available when the run starts
   std::string mat_version = "5";  // --out FILE.mat: "5" or "7.3"
-  double auto_grid = 0.0;  // > 0: refine the grids until the cost changes by less than this
-  std::string checkpoint;    // --checkpoint DIR: the backward sweep's checkpoints
-  int checkpoint_every = 0;  // stages between checkpoints; 0 = a twentieth of the stages
-  bool resume = false;       // continue from the checkpoint in DIR
+  double auto_grid = 0.0;         // > 0: refine the grids until the cost changes by less than this
+  std::string checkpoint;         // --checkpoint DIR: the backward sweep's checkpoints
+  int checkpoint_every = 0;       // stages between checkpoints; 0 = a twentieth of the stages
+  bool resume = false;            // continue from the checkpoint in DIR
   bool quiet = false;
+  // A run file (run_file.hpp) that holds the problem's parameters, the solver options and the
+  // controllers' tables; the flags above override its values where given.
+  std::string run_file;
 };
 
 // The flags of `dpem compare`: those of solve (but --auto-grid) and its own.

@@ -12,6 +12,7 @@ int RunSolve(const SolveFlags& flags);
 int RunCompare(const CompareFlags& flags);
 int RunControllers();
 int RunCycles();
-int RunInfo(const std::string& problem);
+// With run_file, the whole run file of the problem's defaults (run_file.hpp).
+int RunInfo(const std::string& problem, bool run_file = false);
 
 }  // namespace dpem::cli

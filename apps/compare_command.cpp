@@ -13,6 +13,7 @@
 #include "output_files.hpp"
 #include "plots.hpp"
 #include "result_folder.hpp"
+#include "run_file.hpp"
 
 #ifdef DPEM_HAVE_SDP
 #include "dpem/sdp/compare_entry.hpp"
@@ -26,7 +27,17 @@ namespace ctl = controllers;
 
 // The registry's tables with their defaults, then the file's values.
 ctl::ControllerSettings LoadControllerSettings(const ctl::ControllerRegistry& registry,
-                                               const std::string& file) {
+                                               const std::string& file,
+                                               const std::string& run_file) {
+  if (!run_file.empty()) {
+    if (!file.empty())
+      throw UsageError("--controller-config: the run file holds the controllers' tables");
+    ctl::ControllerSettings settings = LoadRunFile(run_file, RunFileRegistry()).settings;
+    for (const ctl::ControllerEntry& e : registry.entries()) {
+      for (const auto& section : e.sections) settings.Add(*section);
+    }
+    return settings;
+  }
   ctl::ControllerSettings settings = registry.DefaultSettings();
   if (file.empty()) return settings;
   try {
@@ -41,7 +52,7 @@ ctl::ControllerSettings LoadControllerSettings(const ctl::ControllerRegistry& re
 
 void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
                      const problems::PowertrainProblem& problem, const models::Cycle& cycle,
-                     bool plots, bool quiet) {
+                     const std::string& run_toml, bool plots, bool quiet) {
   out.Write("summary.json", c.ToJson().dump(2) + "\n");
   int trajectories = 0;
   for (const ctl::ComparedController& cc : c.controllers) {
@@ -51,6 +62,7 @@ void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
   }
   const problems::EngineEfficiencyMap map = problem.EngineMap();
   if (!map.empty()) out.Write("engine_map.csv", map.ToCsv());
+  out.Write("run.toml", run_toml);
   std::string plot_line;
   if (plots) {
     ThrowIfInterrupted("writing the results");
@@ -101,7 +113,8 @@ int RunCompare(const CompareFlags& flags) {
     const std::string bad = registry.CheckNames(names);
     if (!bad.empty()) throw UsageError("--controllers: " + bad);
   }
-  ctl::ControllerSettings settings = LoadControllerSettings(registry, flags.controller_config);
+  ctl::ControllerSettings settings =
+      LoadControllerSettings(registry, flags.controller_config, f.run_file);
   dp::Options options = MakeOptions(*problem, f);
   MemoryBudget budget(f.max_memory);
   budget.CheckBeforeBuild(*problem, cycle, f, options);
@@ -137,7 +150,7 @@ int RunCompare(const CompareFlags& flags) {
   ctl::Comparison comparison;
   try {
     ctl::ControllerContext context =
-        ctl::MakeContext(*problem, cycle, dp_problem, options, std::move(settings));
+        ctl::MakeContext(*problem, cycle, dp_problem, options, settings);
     context.check_interrupt = [] { ThrowIfInterrupted("the shooting of a controller's factor"); };
     ctl::CompareOptions compare_options;
     compare_options.soc_valuation =
@@ -158,7 +171,16 @@ int RunCompare(const CompareFlags& flags) {
   if (!f.quiet) std::fputs(comparison.Table().c_str(), stdout);
   ThrowIfInterrupted("the comparison");
   if (out) {
-    WriteComparison(*out, comparison, *problem, cycle, !flags.no_plots, f.quiet);
+    RunValues run;
+    run.command = "compare";
+    for (const std::string& n : names) run.controllers += (run.controllers.empty() ? "" : ",") + n;
+    run.soc_correction = flags.soc_correction;
+    run.train_cycles = flags.train_cycles;
+    run.state_points = grids.state_points;
+    run.input_points = grids.input_points;
+    const std::string run_toml =
+        ResolvedRunToml(run, *problem, problem->CycleFor(f.cycle), options, &settings);
+    WriteComparison(*out, comparison, *problem, cycle, run_toml, !flags.no_plots, f.quiet);
   } else if (IsMatOutput(f.out)) {
     WriteCompareMat(f.out, comparison, cycle, ParseMatVersion(f.mat_version));
     if (!f.quiet) std::printf("wrote %s\n", f.out.c_str());

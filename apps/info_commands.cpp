@@ -6,6 +6,7 @@
 #include "dpem/models/cycle_registry.hpp"
 #include "dpem/models/data_directory.hpp"
 #include "dpem/models/data_error.hpp"
+#include "run_file.hpp"
 
 namespace dpem::cli {
 
@@ -41,10 +42,21 @@ int RunCycles() {
   return kOptimal;
 }
 
-int RunInfo(const std::string& problem_name) {
+int RunInfo(const std::string& problem_name, bool run_file) {
   SolveFlags flags;
   flags.problem = problem_name;
   std::unique_ptr<problems::PowertrainProblem> problem = LoadProblem(flags);
+  if (run_file) {
+    controllers::ControllerSettings settings = RunFileRegistry().DefaultSettings();
+    RunValues values;
+    values.problem = problem->name();
+    std::printf("# dpem %s: %s\n# Edit and run with: dpem run FILE.toml\n\n%s",
+                problem->name().c_str(), problem->description().c_str(),
+                ResolvedRunToml(values, *problem, problem->CycleFor(""), problem->DefaultOptions(),
+                                &settings)
+                    .c_str());
+    return kOptimal;
+  }
   std::printf("# dpem %s: %s\n# Edit and pass back with: dpem solve %s --config FILE.toml\n\n%s",
               problem->name().c_str(), problem->description().c_str(), problem->name().c_str(),
               problem->ConfigToml().c_str());

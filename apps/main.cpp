@@ -15,6 +15,7 @@
 #include "interrupt.hpp"
 #include "memory_budget.hpp"
 #include "result_folder.hpp"
+#include "run_file.hpp"
 #include "sdp_command.hpp"
 
 namespace {
@@ -111,6 +112,31 @@ void AddCompareFlags(CLI::App* cmd, dpem::cli::CompareFlags& f) {
   cmd->add_flag("--no-plots", f.no_plots, "write no plots");
 }
 
+// The flags of `dpem run FILE`: those that override the file's values.
+void AddRunFlags(CLI::App* cmd, dpem::cli::RunFlags& f) {
+  cmd->add_option("file", f.file,
+                  "the run file (TOML: [run], [grid], [solver] and the problem's "
+                  "and controllers' tables; a result folder's run.toml)")
+      ->required();
+  cmd->add_option("--out", f.out, "write the results to this folder (or FILE.mat)");
+  cmd->add_option("--cycle", f.cycle, "the cycle, over the file's `cycle`");
+  cmd->add_option("--state-points", f.state_points, "over [grid] state_points")
+      ->check(CLI::Range(0, 10000000));
+  cmd->add_option("--input-points", f.input_points, "over [grid] input_points")
+      ->check(CLI::Range(0, 10000000));
+  cmd->add_option("--boundary", f.boundary, "over [solver] boundary")
+      ->check(CLI::IsMember(dpem::dp::SpellingNames<dpem::dp::Boundary>()));
+  cmd->add_option("--interpolation", f.interpolation, "over [solver] interpolation")
+      ->check(CLI::IsMember(dpem::dp::SpellingNames<dpem::dp::Interpolation>()));
+  cmd->add_option("--forward", f.forward, "over [solver] forward")
+      ->check(CLI::IsMember(dpem::dp::SpellingNames<dpem::dp::ForwardMode>()));
+  cmd->add_option("--threads", f.threads, "over [solver] threads (0: all cores)")
+      ->check(CLI::Range(0, 4096));
+  cmd->add_option("--controllers", f.controllers, "compare: over [run] controllers");
+  cmd->add_flag("-q,--quiet", f.quiet, "print nothing but errors");
+  cmd->add_flag("--no-plots", f.no_plots, "compare: write no plots");
+}
+
 constexpr const char* kFooter = R"(Exit codes:
   0  optimal (solve), every controller completed (compare), converged (sdp)
   1  internal error; sdp: the solve did not converge
@@ -163,9 +189,18 @@ int main(int argc, char** argv) {
   CLI::App* controllers = app.add_subcommand(
       "controllers", "list the controllers of `dpem compare` and their parameters as TOML");
 
+  RunFlags run_flags;
+  CLI::App* run = app.add_subcommand(
+      "run", "run what a run file describes (solve or compare), reproducing a result's run.toml");
+  AddRunFlags(run, run_flags);
+
   std::string info_problem;
+  bool info_run_file = false;
   CLI::App* info = app.add_subcommand("info", "print a problem's reference parameters as TOML");
   AddProblemArgument(info, info_problem);
+  info->add_flag("--run-file", info_run_file,
+                 "print a whole run file: the problem's tables with [run], [grid], [solver] and "
+                 "the controllers' tables, for dpem run");
 
   SdpFlags sdp_flags;
   CLI::App* sdp = app.add_subcommand(
@@ -186,7 +221,8 @@ int main(int argc, char** argv) {
     if (compare->parsed()) return RunCompare(compare_flags);
     if (controllers->parsed()) return RunControllers();
     if (cycles->parsed()) return RunCycles();
-    if (info->parsed()) return RunInfo(info_problem);
+    if (run->parsed()) return RunRunFile(run_flags);
+    if (info->parsed()) return RunInfo(info_problem, info_run_file);
     if (sdp->parsed()) return RunSdp(sdp_flags);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "dpem: error: %s\n", e.what());

@@ -14,6 +14,7 @@
 #include "output_files.hpp"
 #include "report.hpp"
 #include "result_folder.hpp"
+#include "run_file.hpp"
 
 namespace dpem::cli {
 
@@ -120,6 +121,12 @@ int RunSolve(const SolveFlags& flags) {
     if (trajectory) {
       out->Write("trajectory.csv", problems::TrajectoryCsv(cycle, solution.trajectory));
     }
+    RunValues run;
+    run.command = "solve";
+    run.state_points = grids.state_points;
+    run.input_points = grids.input_points;
+    out->Write("run.toml",
+               ResolvedRunToml(run, *problem, problem->CycleFor(flags.cycle), options, nullptr));
     ThrowIfInterrupted("writing the results");
     out->Commit();
     if (!flags.quiet) {

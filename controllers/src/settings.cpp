@@ -31,8 +31,12 @@ const ParameterSection* ControllerSettings::Find(const std::string& table) const
 
 problems::ParameterSet ControllerSettings::Parameters() {
   problems::ParameterSet set;
-  for (const auto& s : sections_) s->Declare(set);
+  Declare(set);
   return set;
+}
+
+void ControllerSettings::Declare(problems::ParameterSet& set) {
+  for (const auto& s : sections_) s->Declare(set);
 }
 
 void ControllerSettings::LoadFile(const std::string& path) { Parameters().LoadFile(path); }

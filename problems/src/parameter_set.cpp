@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -28,10 +29,18 @@ std::string NameOf(const std::string& key) {
 
 std::string FormatNumber(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  // Twelve digits read best; where they do not give the same double back, seventeen do (a
+  // resolved run file must reproduce its run bit for bit).
   std::ostringstream s;
   s.precision(12);
   s << v;
   std::string text = s.str();
+  if (std::strtod(text.c_str(), nullptr) != v) {
+    std::ostringstream exact;
+    exact.precision(17);
+    exact << v;
+    text = exact.str();
+  }
   if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // keep it a TOML float
   return text;
 }
@@ -85,6 +94,10 @@ void ParameterSet::Choice(const std::string& key, std::string* value,
   entries_.push_back({key, Kind::kChoice, value, 0, 0, 0, 0, std::move(allowed), "", doc});
 }
 
+void ParameterSet::Text(const std::string& key, std::string* value, const std::string& doc) {
+  entries_.push_back({key, Kind::kText, value, 0, 0, 0, 0, {}, "", doc});
+}
+
 void ParameterSet::Path(const std::string& key, std::string* value, const std::string& doc) {
   entries_.push_back({key, Kind::kPath, value, 0, 0, 0, 0, {}, "", doc});
 }
@@ -127,6 +140,9 @@ std::string ParameterSet::RangeText(const Entry& e) const {
         s << (i ? ", " : " ") << Quote(e.allowed[i]);
       break;
     }
+    case Kind::kText:
+      s << "a string";
+      break;
     case Kind::kPath:
       s << "a file path (string)";
       break;
@@ -180,6 +196,7 @@ void ParameterSet::CheckValue(const Entry& e, const std::string& where) const {
       break;
     }
     case Kind::kFlag:
+    case Kind::kText:
     case Kind::kPath:
     case Kind::kCycle:
       break;
@@ -211,6 +228,7 @@ nlohmann::json ParameterSet::ToJson(const std::string& table) const {
         j[name] = *static_cast<const bool*>(e.target);
         break;
       case Kind::kChoice:
+      case Kind::kText:
       case Kind::kPath:
       case Kind::kCycle:
         j[name] = *static_cast<const std::string*>(e.target);
@@ -240,6 +258,28 @@ void ParameterSet::LoadFile(const std::filesystem::path& file) {
     throw ConfigError(std::string(e.what()) + " (the configuration file)");
   }
   LoadString(text, file.string(), file.parent_path());
+}
+
+std::string ParameterSet::PeekText(const std::filesystem::path& file, const std::string& key) {
+  std::string text;
+  try {
+    text = models::ReadInputFile(file);
+  } catch (const models::DataError& e) {
+    throw ConfigError(std::string(e.what()) + " (the configuration file)");
+  }
+  toml::table root;
+  try {
+    root = toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(Where(file.string(), e.source()) +
+                      "TOML syntax error: " + std::string(e.description()));
+  }
+  const toml::node* node = root.at_path(key).node();
+  if (node == nullptr) return "";
+  if (!node->is_string()) {
+    throw ConfigError(Where(file.string(), node->source()) + "key '" + key + "' must be a string");
+  }
+  return node->value<std::string>().value();
 }
 
 void ParameterSet::LoadString(const std::string& text, const std::string& source,
@@ -321,6 +361,7 @@ void ParameterSet::LoadString(const std::string& text, const std::string& source
               *static_cast<bool*>(e->target) = node.value<bool>().value();
               break;
             case Kind::kChoice:
+            case Kind::kText:
               if (!node.is_string()) wrong_type(type);
               *static_cast<std::string*>(e->target) = node.value<std::string>().value();
               break;
@@ -433,6 +474,7 @@ std::string ParameterSet::ToToml() const {
           out << (*static_cast<bool*>(e.target) ? "true" : "false");
           break;
         case Kind::kChoice:
+        case Kind::kText:
         case Kind::kPath:
         case Kind::kCycle:
           out << Quote(*static_cast<std::string*>(e.target));

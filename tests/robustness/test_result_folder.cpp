@@ -83,13 +83,15 @@ class ResultFolder : public ::testing::Test {
   bool started_ = false;
 };
 
-const std::set<std::string> kSolveFiles = {"manifest.json", "summary.json", "trajectory.csv"};
+const std::set<std::string> kSolveFiles = {"manifest.json", "run.toml", "summary.json",
+                                           "trajectory.csv"};
 
 TEST_F(ResultFolder, ASolveWritesItsFilesAndAManifestNamingThem) {
   const auto r = Dpem(Solve());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(Names(FolderContents(out_)), kSolveFiles);
-  EXPECT_EQ(Json("manifest.json")["files"], nlohmann::json({"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(Json("manifest.json")["files"],
+            nlohmann::json({"run.toml", "summary.json", "trajectory.csv"}));
   EXPECT_EQ(Json("manifest.json")["written_by"], "dpem solve");
   EXPECT_EQ(Beside(), (std::set<std::string>{"out", ".out.lock"}));
 }
@@ -105,9 +107,10 @@ TEST_F(ResultFolder, AnInfeasibleRunLeavesNothingOfTheEarlierOne) {
       stuck.string() + " --out " + out_.string());
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("(no trajectory: the run is infeasible)"), std::string::npos) << r.out;
-  EXPECT_EQ(Names(FolderContents(out_)), (std::set<std::string>{"manifest.json", "summary.json"}));
+  EXPECT_EQ(Names(FolderContents(out_)),
+            (std::set<std::string>{"manifest.json", "run.toml", "summary.json"}));
   EXPECT_EQ(Json("summary.json")["status"], "infeasible");
-  EXPECT_EQ(Json("manifest.json")["files"], nlohmann::json({"summary.json"}));
+  EXPECT_EQ(Json("manifest.json")["files"], nlohmann::json({"run.toml", "summary.json"}));
 }
 
 TEST_F(ResultFolder, ASolveAfterACompareRemovesTheComparisonsFiles) {
@@ -115,7 +118,7 @@ TEST_F(ResultFolder, ASolveAfterACompareRemovesTheComparisonsFiles) {
                       " --out " + out_.string());
   ASSERT_EQ(c.exit_code, 0) << c.out;
   EXPECT_EQ(Names(FolderContents(out_)),
-            (std::set<std::string>{"engine_map.csv", "manifest.json", "summary.json",
+            (std::set<std::string>{"engine_map.csv", "manifest.json", "run.toml", "summary.json",
                                    "trajectory_dp.csv", "trajectory_rule.csv"}));
   ASSERT_EQ(Dpem(Solve()).exit_code, 0);
   EXPECT_EQ(Names(FolderContents(out_)), kSolveFiles);
@@ -127,10 +130,11 @@ TEST_F(ResultFolder, FilesNoDpemRunWroteAreKept) {
   ASSERT_EQ(Dpem(Solve()).exit_code, 0);
   ASSERT_EQ(Dpem(Solve()).exit_code, 0);
   const auto files = FolderContents(out_);
-  EXPECT_EQ(Names(files), (std::set<std::string>{"manifest.json", "notes.txt", "summary.json",
-                                                 "trajectory.csv"}));
+  EXPECT_EQ(Names(files), (std::set<std::string>{"manifest.json", "notes.txt", "run.toml",
+                                                 "summary.json", "trajectory.csv"}));
   EXPECT_EQ(files.at("notes.txt"), "mine\n");
-  EXPECT_EQ(Json("manifest.json")["files"], nlohmann::json({"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(Json("manifest.json")["files"],
+            nlohmann::json({"run.toml", "summary.json", "trajectory.csv"}));
 }
 
 TEST_F(ResultFolder, AFolderWithAForeignSubfolderIsRefused) {

@@ -83,6 +83,8 @@ class ControllerSettings {
 
   // Every table's keys, bound to this object (valid while it lives and no section is added).
   problems::ParameterSet Parameters();
+  // The same added to another set (a run file's, beside the problem's tables).
+  void Declare(problems::ParameterSet& set);
   // Loads a TOML file or text into the tables: unknown tables or keys and values out of range are
   // ConfigErrors naming the file, line and key.
   void LoadFile(const std::string& path);

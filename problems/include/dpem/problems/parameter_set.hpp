@@ -30,6 +30,8 @@ class ParameterSet {
   void Flag(const std::string& key, bool* value, const std::string& doc);
   void Choice(const std::string& key, std::string* value, std::vector<std::string> allowed,
               const std::string& doc);
+  // Free text ("dp,ecms", a list of names checked where it is used).
+  void Text(const std::string& key, std::string* value, const std::string& doc);
   // A file path; "" means unused. A relative path is taken relative to the TOML file that sets it,
   // and "data:components/x.csv" relative to the reference data directory.
   void Path(const std::string& key, std::string* value, const std::string& doc);
@@ -55,6 +57,10 @@ class ParameterSet {
   double NumberValue(const std::string& key) const;
   // Every parameter with its current value, unit, range and description.
   std::string ToToml() const;
+  // The string at `key` ("table.name") of a TOML file, "" when the file has none (what decides
+  // which parameters the rest of the file holds: a run file's problem). Throws ConfigError for an
+  // unreadable file, a syntax error or a value that is not a string.
+  static std::string PeekText(const std::filesystem::path& file, const std::string& key);
   // The current values of the keys of one table ("" for all), by their name within it; a
   // non-finite number is null (JSON has no infinity).
   nlohmann::json ToJson(const std::string& table = "") const;
@@ -64,7 +70,7 @@ class ParameterSet {
                                        const std::filesystem::path& base_dir = {});
 
  private:
-  enum class Kind { kNumber, kInteger, kFlag, kChoice, kPath, kCycle, kNumberList };
+  enum class Kind { kNumber, kInteger, kFlag, kChoice, kText, kPath, kCycle, kNumberList };
   struct Entry {
     std::string key;
     Kind kind;
