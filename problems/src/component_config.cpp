@@ -1,5 +1,6 @@
 #include "dpem/problems/component_config.hpp"
 
+#include "detail/required_file.hpp"
 #include "dpem/models/battery_data.hpp"
 #include "dpem/models/electric_machine_data.hpp"
 #include "dpem/models/engine_map.hpp"
@@ -12,17 +13,6 @@ namespace {
 constexpr double kBig = 1e12;
 
 std::string Key(const std::string& table, const char* name) { return table + "." + name; }
-
-std::filesystem::path Required(const std::string& value, const std::string& key) {
-  if (value.empty()) throw ConfigError("key '" + key + "' must name a file for this model");
-  const std::filesystem::path path = ParameterSet::Resolve(value);
-  // A MAT-file may carry a selection of its variables ("maps.mat#fuel_g_s=fc_fuel_map").
-  if (!std::filesystem::exists(models::FileOfSpec(path))) {
-    throw ConfigError("key '" + key + "': the file '" + models::FileOfSpec(path).string() +
-                      "' does not exist");
-  }
-  return path;
-}
 
 }  // namespace
 
@@ -86,9 +76,10 @@ void EngineConfig::Declare(ParameterSet& s, const std::string& t) {
 
 std::shared_ptr<const models::Engine> EngineConfig::Make() const {
   if (model == "map") {
-    return std::make_shared<models::MapEngine>(models::LoadMapEngine(
-        Required(fuel_map, "engine.fuel_map"),
-        Required(max_torque_curve, "engine.max_torque_curve"), willans, map_drag_torque));
+    return std::make_shared<models::MapEngine>(
+        models::LoadMapEngine(detail::RequiredFile(fuel_map, "engine.fuel_map"),
+                              detail::RequiredFile(max_torque_curve, "engine.max_torque_curve"),
+                              willans, map_drag_torque));
   }
   models::WillansEngineParams p = willans;
   p.efficiency = models::Curve::Constant(efficiency);
@@ -132,8 +123,9 @@ models::ElectricMachine MachineConfig::Make() const {
     models::EfficiencyMapFileOptions o;
     o.max_power = max_power;
     o.drop_zero_speed_row = o.drop_zero_torque_column = map_drop_placeholders;
-    return models::LoadEfficiencyMapMachine(Required(efficiency_map, table_ + ".efficiency_map"),
-                                            Required(torque_curve, table_ + ".torque_curve"), o);
+    return models::LoadEfficiencyMapMachine(
+        detail::RequiredFile(efficiency_map, table_ + ".efficiency_map"),
+        detail::RequiredFile(torque_curve, table_ + ".torque_curve"), o);
   }
   models::ElectricMachineLimits limits;
   limits.max_torque = models::Curve::Constant(max_torque);
@@ -178,8 +170,9 @@ void BatteryConfig::Declare(ParameterSet& s, const std::string& t) {
 models::Battery BatteryConfig::Make() const {
   models::BatteryParameters p;
   if (model == "table") {
-    const models::BatteryParameters module = models::LoadBatteryTable(
-        Required(table, "battery.table"), models::AmpereHours(capacity_ah), coulombic_efficiency);
+    const models::BatteryParameters module =
+        models::LoadBatteryTable(detail::RequiredFile(table, "battery.table"),
+                                 models::AmpereHours(capacity_ah), coulombic_efficiency);
     p = models::SeriesParallelPack(module, modules_in_series, strings_in_parallel);
   } else {
     p.open_circuit_voltage = models::Curve::Constant(open_circuit_voltage);

@@ -100,6 +100,13 @@ void ParameterSet::NumberList(const std::string& key, std::vector<double>* value
       {key, Kind::kNumberList, value, min, max, min_count, max_count, {}, unit, doc});
 }
 
+void ParameterSet::NumberListAlias(const std::string& old_key,
+                                   std::function<void(const std::vector<double>&)> apply) {
+  Entry e{old_key, Kind::kListAlias, nullptr};
+  e.alias = std::move(apply);
+  entries_.push_back(std::move(e));
+}
+
 const ParameterSet::Entry* ParameterSet::Find(const std::string& key) const {
   for (const Entry& e : entries_) {
     if (e.key == key) return &e;
@@ -132,6 +139,9 @@ std::string ParameterSet::RangeText(const Entry& e) const {
       break;
     case Kind::kCycle:
       s << "a cycle name, data:cycles/NAME.csv or a CSV or MAT file";
+      break;
+    case Kind::kListAlias:
+      s << "a list of numbers";
       break;
     case Kind::kNumberList:
       s << "a list of " << e.min_count << " to " << e.max_count << " numbers, each from "
@@ -182,6 +192,7 @@ void ParameterSet::CheckValue(const Entry& e, const std::string& where) const {
     case Kind::kFlag:
     case Kind::kPath:
     case Kind::kCycle:
+    case Kind::kListAlias:
       break;
   }
 }
@@ -223,12 +234,21 @@ void ParameterSet::LoadString(const std::string& text, const std::string& source
   auto known_in = [&](const std::string& table) {
     std::string names;
     for (const Entry& e : entries_) {
-      if (TableOf(e.key) == table) names += (names.empty() ? "" : ", ") + NameOf(e.key);
+      if (TableOf(e.key) == table && e.kind != Kind::kListAlias) {
+        names += (names.empty() ? "" : ", ") + NameOf(e.key);
+      }
     }
     return names;
   };
 
   std::vector<SetAt> set_at;  // the keys this file sets, where
+  // The former spellings this file uses, applied after its other keys.
+  struct PendingAlias {
+    const Entry* entry;
+    std::vector<double> values;
+    std::string where;
+  };
+  std::vector<PendingAlias> aliases;
 
   // Walks tables recursively so that [a.b] and a.b = ... both work.
   std::function<void(const toml::table&, const std::string&)> walk =
@@ -302,22 +322,39 @@ void ParameterSet::LoadString(const std::string& text, const std::string& source
               *static_cast<std::string*>(e->target) = v;
               break;
             }
-            case Kind::kNumberList: {
-              if (!node.is_array()) wrong_type(type);
+            case Kind::kNumberList:
+            case Kind::kListAlias: {
               std::vector<double> values;
-              for (auto&& item : *node.as_array()) {
-                if (!item.is_number()) wrong_type("a list with a non-number in it");
-                values.push_back(item.value<double>().value());
+              if (node.is_number()) {
+                values.push_back(node.value<double>().value());
+              } else if (node.is_array()) {
+                for (auto&& item : *node.as_array()) {
+                  if (!item.is_number()) wrong_type("a list with a non-number in it");
+                  values.push_back(item.value<double>().value());
+                }
+              } else {
+                wrong_type(type);
               }
-              *static_cast<std::vector<double>*>(e->target) = std::move(values);
+              if (e->kind == Kind::kListAlias) {
+                aliases.push_back({e, std::move(values), where});
+              } else {
+                *static_cast<std::vector<double>*>(e->target) = std::move(values);
+              }
               break;
             }
           }
-          CheckValue(*e, where);
+          if (e->kind != Kind::kListAlias) CheckValue(*e, where);
           set_at.push_back({key, where, static_cast<int>(node.source().begin.line)});
         }
       };
   walk(root, "");
+  for (const PendingAlias& a : aliases) {
+    a.entry->alias(a.values);
+    const std::string table = TableOf(a.entry->key);
+    for (const Entry& e : entries_) {
+      if (TableOf(e.key) == table) CheckValue(e, a.where);
+    }
+  }
   RunChecks(set_at);
 }
 
@@ -384,7 +421,7 @@ std::string ParameterSet::ToToml() const {
     }
     if (!table.empty()) out << "[" << table << "]\n";
     for (const Entry& e : entries_) {
-      if (TableOf(e.key) != table) continue;
+      if (TableOf(e.key) != table || e.kind == Kind::kListAlias) continue;
       out << "# " << e.doc << " (" << RangeText(e) << ")\n" << NameOf(e.key) << " = ";
       switch (e.kind) {
         case Kind::kNumber:
@@ -400,6 +437,8 @@ std::string ParameterSet::ToToml() const {
         case Kind::kPath:
         case Kind::kCycle:
           out << Quote(*static_cast<std::string*>(e.target));
+          break;
+        case Kind::kListAlias:
           break;
         case Kind::kNumberList: {
           const auto& v = *static_cast<std::vector<double>*>(e.target);

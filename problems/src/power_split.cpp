@@ -51,16 +51,16 @@ PowerSplitParams::PowerSplitParams() {
   engine.willans.lower_heating_value = 42.6e6;
   engine.willans.fuel_density = 749.0;
   engine.willans.inertia = 0.18;
-  engine.efficiency = 0.44462;
-  engine.friction_pressure = 221249.0;
-  engine.max_torque = 101.971;
+  engine.efficiency = {0.44462};
+  engine.friction_pressure = {221249.0};
+  engine.friction_pressure_per_speed = -727.59;
+  engine.friction_pressure_per_speed_squared = 1.52918;
+  engine.speeds.clear();
+  for (double rpm : kFullLoadRpm) engine.speeds.push_back(Rpm(rpm));
+  engine.max_torque = kFullLoadTorque;
   engine.fuel_map = "data:components/engine_prius_jpn_43kW_fuel_map.csv";
   engine.max_torque_curve = "data:components/engine_prius_jpn_43kW_max_torque.csv";
   engine.map_drag_torque = -40.0;
-  engine_curves.friction_pressure_per_speed = -727.59;
-  engine_curves.friction_pressure_per_speed_squared = 1.52918;
-  for (double rpm : kFullLoadRpm) engine_curves.full_load_speeds.push_back(Rpm(rpm));
-  engine_curves.full_load_torques = kFullLoadTorque;
 
   // MG1 and MG2: the Prius limits (prius_jpn_1998_params.csv: MG1 15 kW, 55 N m, +-5500 rpm;
   // MG2 30 kW, 305 N m, 6000 rpm) with loss polynomials P_loss = k10 |w| + k20 w^2 + k02 T^2 +
@@ -168,7 +168,6 @@ ParameterSet PowerSplitProblem::Parameters() {
       "Default: Willans fit of the Prius 1.5 L map, p_me0 quadratic in speed. model = \"map\" "
       "reads the\nmeasured map and full-load curve named below (engine off: speed 0).");
   p.engine.Declare(s, "engine");
-  p.engine_curves.Declare(s, "engine");
   p.generator.Declare(s, "generator", "MG1 on the sun gear");
   p.motor.Declare(s, "motor", "MG2 on the ring gear");
   p.battery.Declare(s, "battery");

@@ -69,7 +69,7 @@ models::PlanetaryGearParameters GearParameters(const PowerSplitTransmission& t) 
 PowerSplitModel::PowerSplitModel(const PowerSplitParams& params, StageDemand demand)
     : params_(params),
       demand_(std::move(demand)),
-      engine_(params.engine_curves.Make(params.engine)),
+      engine_(params.engine.Make()),
       generator_(params.generator.Make()),
       motor_(params.motor.Make()),
       battery_(params.battery.Make()),

@@ -151,8 +151,8 @@ TEST(PowerSplit, EveryLimitOfThePriusDataSheetHoldsAlongTheOptimum) {
     ASSERT_TRUE(s.solution.ok()) << s.solution.message;
     const dp::Trajectory& t = s.solution.trajectory;
     // prius_jpn_1998_params.csv and the full-load curve of engine_prius_jpn_43kW_max_torque.csv.
-    const models::Curve full_load(s.problem.params().engine_curves.full_load_speeds,
-                                  s.problem.params().engine_curves.full_load_torques);
+    const models::Curve full_load(s.problem.params().engine.speeds,
+                                  s.problem.params().engine.max_torque);
     const double tol = 1e-9;
     for (int k = 0; k < t.num_stages(); ++k) {
       const double we = At(t, k, sig::kEngineSpeed), te = At(t, k, sig::kEngineTorque);
@@ -237,7 +237,7 @@ TEST(PowerSplit, UsesLessFuelThanTheConventionalCarWithTheSameEngineAndMass) {
     gp.final_drive = 3.72;
     gp.efficiency = 0.95;
     const models::Gearbox gearbox(gp);
-    const auto engine = p.engine_curves.Make(p.engine);
+    const auto engine = p.engine.Make();
     const auto schedule = models::ShiftSchedule::FromEngineSpeedBand(
         gearbox, p.vehicle.params.wheel_radius, models::Rpm(1400.0), models::Rpm(2800.0));
     models::ConventionalOptions start_stop;
@@ -344,7 +344,7 @@ TEST(PowerSplit, TheWillansFitFollowsThePriusFuelMap) {
   const models::CsvTable map =
       models::CsvTable::Read(models::DataFile("components/engine_prius_jpn_43kW_fuel_map.csv"));
   const pr::PowerSplitParams p;
-  const auto engine = p.engine_curves.Make(p.engine);
+  const auto engine = p.engine.Make();
   double sum_sq = 0.0, worst = 0.0;
   int n = 0;
   for (int r = 0; r < map.num_rows(); ++r) {
@@ -417,7 +417,7 @@ TEST(PowerSplit, TheMapOptionsAreThePriusLoaders) {
   // The configured maps are the files the models' Prius loaders read, read the same way.
   const models::Array w = models::Array::LinSpaced(9, 130.0, 410.0);
   const models::Array t = models::Array::LinSpaced(9, 10.0, 75.0);
-  const auto engine = p.engine_curves.Make(p.engine);
+  const auto engine = p.engine.Make();
   const models::MapEngine prius_engine = models::LoadPriusJpnEngine();
   EXPECT_TRUE(engine->FiringFuelRate(w, t).isApprox(prius_engine.FiringFuelRate(w, t), 1e-15));
   EXPECT_TRUE(engine->DragTorque(w).isApprox(prius_engine.DragTorque(w), 1e-15));
@@ -465,4 +465,51 @@ TEST(PowerSplit, ConfigRoundTripsAndBadValuesAreNamed) {
   p.transmission.ring_teeth = 20.0;
   EXPECT_THROW(pr::PowerSplitProblem(p).Build(models::BuiltinCycle("ece15"), {}), pr::ConfigError);
   EXPECT_EQ(pr::MakeProblem("power-split")->name(), "power-split");
+}
+
+// The one speed-dependent engine config (CurveEngineConfig) reads the power-split's former
+// spelling (EngineCurvesConfig: single numbers, full_load_speeds / full_load_torques beside a
+// scalar max_torque) as today's lists, and writes only today's.
+TEST(PowerSplit, TheFormerEngineSpellingGivesTheSameProblemAsTodays) {
+  const std::string former =
+      "[engine]\n"
+      "willans_efficiency = 0.43\n"
+      "friction_pressure = 200000.0\n"
+      "max_torque = 101.971\n"  // ignored beside a full-load curve, as it was
+      "friction_pressure_per_speed = -700.0\n"
+      "friction_pressure_per_speed_squared = 1.5\n"
+      "full_load_speeds = [120.0, 250.0, 420.0]\n"
+      "full_load_torques = [80.0, 95.0, 100.0]\n";
+  const std::string today =
+      "[engine]\n"
+      "willans_efficiency = [0.43]\n"
+      "friction_pressure = [200000.0]\n"
+      "friction_pressure_per_speed = -700.0\n"
+      "friction_pressure_per_speed_squared = 1.5\n"
+      "speeds = [120.0, 250.0, 420.0]\n"
+      "max_torque = [80.0, 95.0, 100.0]\n";
+  pr::PowerSplitProblem a, b;
+  a.Config().LoadString(former, "former.toml");
+  b.Config().LoadString(today, "today.toml");
+  EXPECT_EQ(a.ConfigToml(), b.ConfigToml());
+  EXPECT_EQ(a.ConfigToml().find("full_load"), std::string::npos);  // written only as today's
+
+  const auto ea = a.params().engine.Make(), eb = b.params().engine.Make();
+  const models::Array w = models::Array::LinSpaced(30, 100.0, 440.0);
+  const models::Array t = models::Array::Constant(30, 60.0);
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    EXPECT_EQ(ea->MaxTorque(w)(i), eb->MaxTorque(w)(i)) << w(i);
+    EXPECT_EQ(ea->FiringFuelRate(w, t)(i), eb->FiringFuelRate(w, t)(i)) << w(i);
+  }
+
+  // A file of the former `dpem info` (every default, in the former spelling) is the default.
+  pr::PowerSplitProblem defaults, old_info;
+  const pr::PowerSplitParams& d = defaults.params();
+  old_info.Config().LoadString(
+      "[engine]\nmax_torque = 101.971\nfull_load_torques = [77.292, "
+      "82.038, 84.75, 86.784, 89.3604, 91.1232, 92.886, 94.6488, "
+      "96.4116, 98.1744, 99.9372, 101.971]\n",
+      "old_info.toml");
+  EXPECT_EQ(old_info.params().engine.max_torque, d.engine.max_torque);
+  EXPECT_EQ(old_info.params().engine.speeds, d.engine.speeds);
 }

@@ -35,8 +35,15 @@ class ParameterSet {
   // A driving cycle, named as anywhere (models::LoadCycle): a name ("udds") is kept as it is, a
   // file path is taken relative to the TOML file that sets it, "data:cycles/x.csv" as for Path.
   void CycleName(const std::string& key, std::string* value, const std::string& doc);
+  // A list of numbers; a file may give a single number for a one-value list (`x = 2` as `x = [2]`).
   void NumberList(const std::string& key, std::vector<double>* value, double min, double max,
                   int min_count, int max_count, const std::string& unit, const std::string& doc);
+  // A former spelling of a list parameter, still read so that older files keep working, but never
+  // written (ToToml) nor offered as a known key: the list a file gives at `old_key` is handed to
+  // `apply` after the file's other keys are read (so that an old file's value wins over a key of
+  // today's spelling that the same file sets beside it), then the table's parameters are checked.
+  void NumberListAlias(const std::string& old_key,
+                       std::function<void(const std::vector<double>&)> apply);
 
   // A component's own check of a table's values together (a gearbox's ratios decreasing), run
   // after a file that sets any key of the table is loaded: what it throws ("GearboxParams.
@@ -60,7 +67,7 @@ class ParameterSet {
                                        const std::filesystem::path& base_dir = {});
 
  private:
-  enum class Kind { kNumber, kInteger, kFlag, kChoice, kPath, kCycle, kNumberList };
+  enum class Kind { kNumber, kInteger, kFlag, kChoice, kPath, kCycle, kNumberList, kListAlias };
   struct Entry {
     std::string key;
     Kind kind;
@@ -69,6 +76,7 @@ class ParameterSet {
     int min_count = 0, max_count = 0;
     std::vector<std::string> allowed;
     std::string unit, doc;
+    std::function<void(const std::vector<double>&)> alias;  // kListAlias: what the value sets
   };
   struct SectionDoc {
     std::string table, doc;

@@ -24,7 +24,7 @@
 
 #include "dpem/models/parameter_table.hpp"
 #include "dpem/problems/component_config.hpp"
-#include "dpem/problems/engine_curves_config.hpp"
+#include "dpem/problems/curve_engine_config.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
 
 namespace dpem::problems {
@@ -46,10 +46,9 @@ struct PowerSplitParams {
 
   VehicleConfig vehicle;
   PowerSplitTransmission transmission;
-  EngineConfig engine;
-  EngineCurvesConfig engine_curves;
-  MachineConfig generator;  // MG1, on the sun
-  MachineConfig motor;      // MG2, on the ring
+  CurveEngineConfig engine;  // Willans: e constant, p_me0 quadratic, the map's full-load curve
+  MachineConfig generator;   // MG1, on the sun
+  MachineConfig motor;       // MG2, on the ring
   BatteryConfig battery;
   SocConfig soc;
   int speed_points = 21;           // engine speed grid: 0 and speed_points - 1 speeds idle..max
