@@ -3,8 +3,9 @@
 #include <cmath>
 
 #include "detail/cycle_stages.hpp"
-#include "detail/soc_pairs.hpp"
 #include "detail/parallel_hev_model.hpp"
+#include "detail/soc_box.hpp"
+#include "detail/soc_pairs.hpp"
 #include "dpem/models/shift_schedule.hpp"
 
 namespace dpem::problems {
@@ -93,14 +94,7 @@ dp::Problem Assemble(const ParallelHevParams& p, const models::Gearbox& gearbox,
   problem.h = p.step;
   problem.exogenous = std::move(exogenous);
   problem.exogenous_names = detail::ExogenousNames();
-  Eigen::VectorXd lower = Eigen::VectorXd::Constant(axes.size(), -INFINITY);
-  Eigen::VectorXd upper = Eigen::VectorXd::Constant(axes.size(), INFINITY);
-  lower(0) = p.soc.final_min;
-  upper(0) = p.soc.final_max;
-  problem.final_lower = lower;
-  problem.final_upper = upper;
-  problem.initial_state = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size()));
-  problem.initial_state(0) = p.soc.initial;
+  detail::SetSocBoxAndStart(p.soc, static_cast<int>(axes.size()), &problem);
   return problem;
 }
 

@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include "detail/cycle_stages.hpp"
-#include "detail/soc_pairs.hpp"
 #include "detail/power_split_model.hpp"
+#include "detail/soc_box.hpp"
+#include "detail/soc_pairs.hpp"
 #include "dpem/models/constants.hpp"
 
 namespace dpem::problems {
@@ -246,14 +247,7 @@ dp::Problem PowerSplitProblem::Build(const models::Cycle& input_cycle,
   problem.h = p.step;
   problem.exogenous = detail::ExogenousColumns(stages);
   problem.exogenous_names = detail::ExogenousNames();
-  Eigen::VectorXd lower = Eigen::VectorXd::Constant(axes.size(), -INFINITY);
-  Eigen::VectorXd upper = Eigen::VectorXd::Constant(axes.size(), INFINITY);
-  lower(0) = p.soc.final_min;
-  upper(0) = p.soc.final_max;
-  problem.final_lower = lower;
-  problem.final_upper = upper;
-  problem.initial_state = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size()));
-  problem.initial_state(0) = p.soc.initial;
+  detail::SetSocBoxAndStart(p.soc, static_cast<int>(axes.size()), &problem);
   return problem;
 }
 

@@ -5,8 +5,9 @@
 #include <sstream>
 
 #include "detail/cycle_stages.hpp"
-#include "detail/soc_pairs.hpp"
 #include "detail/series_hev_model.hpp"
+#include "detail/soc_box.hpp"
+#include "detail/soc_pairs.hpp"
 
 namespace dpem::problems {
 
@@ -270,16 +271,7 @@ dp::Problem SeriesHevProblem::Build(const models::Cycle& input_cycle,
   // The electric power the traction and the auxiliaries draw from the DC bus (W): what a
   // rule-based strategy balances with the genset and the battery.
   problem.exogenous_names = detail::TractionExogenousNames();
-  Eigen::VectorXd lower =
-      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(axes.size()), -INFINITY);
-  Eigen::VectorXd upper =
-      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(axes.size()), INFINITY);
-  lower(0) = p.soc.final_min;
-  upper(0) = p.soc.final_max;
-  problem.final_lower = lower;
-  problem.final_upper = upper;
-  problem.initial_state = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size()));
-  problem.initial_state(0) = p.soc.initial;
+  detail::SetSocBoxAndStart(p.soc, static_cast<int>(axes.size()), &problem);
   return problem;
 }
 
