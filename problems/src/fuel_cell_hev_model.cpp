@@ -172,20 +172,4 @@ void FuelCellHevModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet
   put_constant(t.inertia_power(k));
 }
 
-bool FuelCellHevModel::InverseState(const dp::Stage&, const dp::InputSet& inputs,
-                                    const double* stage_values, const double* x_next,
-                                    double* const* x) const {
-  if (!constant_battery_) return false;
-  InverseSocShift(inputs, stage_values, x_next, x);
-  return true;
-}
-
-bool FuelCellHevModel::StateIncrement(const dp::Stage&, const dp::InputSet& inputs,
-                                      const double* stage_values, double* increment, double* cost,
-                                      uint8_t* feasible) const {
-  if (!constant_battery_) return false;
-  SocStateIncrement(inputs, stage_values, increment, cost, feasible);
-  return true;
-}
-
 }  // namespace dpem::problems::detail

@@ -206,14 +206,6 @@ void ParallelHevModel::DiscreteStates(const double* const* x, double* const* x_n
   }
 }
 
-bool ParallelHevModel::StateIncrement(const dp::Stage&, const dp::InputSet& inputs,
-                                      const double* stage_values, double* increment, double* cost,
-                                      uint8_t* feasible) const {
-  if (!constant_battery_ || engine_state_ || gear_state_) return false;
-  SocStateIncrement(inputs, stage_values, increment, cost, feasible);
-  return true;
-}
-
 bool ParallelHevModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
                                   const double* stage_values, const double* labels,
                                   double* const* next, double* cost, uint8_t* feasible) const {
@@ -310,14 +302,6 @@ void ParallelHevModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet
     const ConstMap previous(pairs.x[gear_index_], n);
     put(((previous != 0.0) && (engaged != 0.0) && (previous != engaged)).cast<double>());
   }
-}
-
-bool ParallelHevModel::InverseState(const dp::Stage&, const dp::InputSet& inputs,
-                                    const double* stage_values, const double* x_next,
-                                    double* const* x) const {
-  if (!constant_battery_ || engine_state_ || gear_state_) return false;
-  InverseSocShift(inputs, stage_values, x_next, x);
-  return true;
 }
 
 }  // namespace dpem::problems::detail

@@ -259,22 +259,6 @@ void PowerSplitModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet&
   }
 }
 
-bool PowerSplitModel::InverseState(const dp::Stage&, const dp::InputSet& inputs,
-                                   const double* stage_values, const double* x_next,
-                                   double* const* x) const {
-  if (!constant_battery_ || engine_state_) return false;
-  InverseSocShift(inputs, stage_values, x_next, x);
-  return true;
-}
-
-bool PowerSplitModel::StateIncrement(const dp::Stage&, const dp::InputSet& inputs,
-                                     const double* stage_values, double* increment, double* cost,
-                                     uint8_t* feasible) const {
-  if (!constant_battery_ || engine_state_) return false;
-  SocStateIncrement(inputs, stage_values, increment, cost, feasible);
-  return true;
-}
-
 bool PowerSplitModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
                                  const double* stage_values, const double* labels,
                                  double* const* next, double* cost, uint8_t* feasible) const {

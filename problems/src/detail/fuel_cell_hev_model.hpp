@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "detail/electric_traction.hpp"
+#include "detail/soc_shift_model.hpp"
 #include "dpem/dp/model.hpp"
 #include "dpem/models/battery.hpp"
 #include "dpem/models/fuel_cell.hpp"
@@ -29,7 +30,7 @@ void EvaluateFuelCell(const models::FuelCellSystem& system, double min_power,
                       double dcdc_efficiency, const double* net_power, Eigen::Index n,
                       FuelCellOperation& op);
 
-class FuelCellHevModel final : public dp::Model {
+class FuelCellHevModel final : public SocShiftModel {
  public:
   FuelCellHevModel(const FuelCellHevParams& params, ElectricTraction traction);
 
@@ -44,16 +45,12 @@ class FuelCellHevModel final : public dp::Model {
   void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
                     double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
-  bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
-                    const double* x_next, double* const* x) const override;
-  bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
-                      const double* stage_values, double* increment, double* cost,
-                      uint8_t* feasible) const override;
 
   const ElectricTraction& traction() const { return traction_; }
   const models::FuelCellSystem& fuel_cell() const { return fuel_cell_; }
 
  private:
+  bool SocShiftHolds() const override { return constant_battery_; }
   void EvaluateSignals(const dp::Stage& stage, const dp::PairSet& pairs) const;
 
   ElectricTraction traction_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "detail/soc_shift_model.hpp"
 #include "dpem/dp/model.hpp"
 #include "dpem/models/battery.hpp"
 #include "dpem/models/electric_machine.hpp"
@@ -30,7 +31,7 @@ struct ParallelOperation {
   void Resize(Eigen::Index n);
 };
 
-class ParallelHevModel final : public dp::Model {
+class ParallelHevModel final : public SocShiftModel {
  public:
   ParallelHevModel(const ParallelHevParams& params, StageDemand demand);
 
@@ -40,14 +41,9 @@ class ParallelHevModel final : public dp::Model {
   int num_stage_values() const override { return 5; }
   void PrepareStage(const dp::Stage& stage, const dp::InputSet& inputs,
                     double* stage_values) const override;
-  // With a constant battery and SOC the only state, the SOC change, the fuel and the
-  // feasibility of an input do not depend on the SOC: Evaluate's next SOC is soc + change.
-  bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
-                      const double* stage_values, double* increment, double* cost,
-                      uint8_t* feasible) const override;
-  // The same beside the engine and previous-gear states: the SOC change, the fuel plus the start
-  // and shift costs, and the next flag and gear depend on the input and the present flag and
-  // gear only.
+  // The SOC shift (SocShiftModel) beside the engine and previous-gear states: the SOC change, the
+  // fuel plus the start and shift costs, and the next flag and gear depend on the input and the
+  // present flag and gear only.
   bool StateShift(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
                   const double* labels, double* const* next, double* cost,
                   uint8_t* feasible) const override;
@@ -56,8 +52,6 @@ class ParallelHevModel final : public dp::Model {
   void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
                     double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
-  bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
-                    const double* x_next, double* const* x) const override;
 
   // The operating points of n input combinations at stage k (split[i], gear[i] or the stage's).
   void Operate(int k, const double* split, const double* gear, Eigen::Index n,
@@ -67,6 +61,9 @@ class ParallelHevModel final : public dp::Model {
   bool constant_battery() const { return constant_battery_; }
 
  private:
+  bool SocShiftHolds() const override {
+    return constant_battery_ && !engine_state_ && !gear_state_;
+  }
   // Stage values: the SOC problems' common layout (soc_pairs.hpp), then the gear engaged (0 at
   // rest).
   static constexpr int kGear = 4;

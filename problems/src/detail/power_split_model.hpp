@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "detail/parallel_hev_model.hpp"
+#include "detail/soc_shift_model.hpp"
 #include "dpem/dp/model.hpp"
 #include "dpem/models/battery.hpp"
 #include "dpem/models/electric_machine.hpp"
@@ -28,7 +29,7 @@ struct SplitOperation {
   void Resize(Eigen::Index n);
 };
 
-class PowerSplitModel final : public dp::Model {
+class PowerSplitModel final : public SocShiftModel {
  public:
   PowerSplitModel(const PowerSplitParams& params, StageDemand demand);
 
@@ -43,13 +44,8 @@ class PowerSplitModel final : public dp::Model {
   void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
                     double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
-  // The SOC before the stage, exactly, for the boundary-line method.
-  bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
-                    const double* x_next, double* const* x) const override;
-  bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
-                      const double* stage_values, double* increment, double* cost,
-                      uint8_t* feasible) const override;
-  // The same beside the engine on/off state: the start cost depends on the flag only.
+  // The SOC shift (SocShiftModel) beside the engine on/off state: the start cost depends on the
+  // flag only.
   bool StateShift(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
                   const double* labels, double* const* next, double* cost,
                   uint8_t* feasible) const override;
@@ -62,6 +58,7 @@ class PowerSplitModel final : public dp::Model {
   const models::PlanetaryGear& gear() const { return gear_; }
 
  private:
+  bool SocShiftHolds() const override { return constant_battery_ && !engine_state_; }
   // Stage values: the SOC problems' common layout (soc_pairs.hpp), kEngineOn holding whether the
   // engine turns.
 

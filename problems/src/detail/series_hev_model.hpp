@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "detail/electric_traction.hpp"
+#include "detail/soc_shift_model.hpp"
 #include "dpem/dp/model.hpp"
 #include "dpem/models/battery.hpp"
 #include "dpem/models/electric_machine.hpp"
@@ -31,7 +32,7 @@ struct GensetOperation {
   void Resize(Eigen::Index n);
 };
 
-class SeriesHevModel final : public dp::Model {
+class SeriesHevModel final : public SocShiftModel {
  public:
   SeriesHevModel(const SeriesHevParams& params, SeriesTraction traction,
                  std::shared_ptr<const models::Engine> engine, models::OperatingLine line,
@@ -48,12 +49,8 @@ class SeriesHevModel final : public dp::Model {
   void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
                     double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
-  bool InverseState(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
-                    const double* x_next, double* const* x) const override;
-  bool StateIncrement(const dp::Stage& stage, const dp::InputSet& inputs,
-                      const double* stage_values, double* increment, double* cost,
-                      uint8_t* feasible) const override;
-  // The same beside the engine on/off state: the start cost depends on the flag only.
+  // The SOC shift (SocShiftModel) beside the engine on/off state: the start cost depends on the
+  // flag only.
   bool StateShift(const dp::Stage& stage, const dp::InputSet& inputs, const double* stage_values,
                   const double* labels, double* const* next, double* cost,
                   uint8_t* feasible) const override;
@@ -65,6 +62,7 @@ class SeriesHevModel final : public dp::Model {
   const models::Battery& battery() const { return battery_; }
 
  private:
+  bool SocShiftHolds() const override { return constant_battery_ && !engine_state_; }
   // Stage values: the SOC problems' common layout (kSocChangeOrPower, kFuel, kFeasible,
   // kEngineOn of soc_pairs.hpp).
 
