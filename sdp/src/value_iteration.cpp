@@ -8,6 +8,7 @@
 
 #include "detail/bellman.hpp"
 #include "detail/solve_common.hpp"
+#include "detail/value_iteration_loop.hpp"
 
 namespace dpem::sdp {
 
@@ -56,80 +57,65 @@ void SetGreedyPolicy(const FactoredMdp& mdp, int threads, MdpSolution* solution)
 
 namespace {
 
+// The native backend: J and T J as Eigen vectors, the sweep through bellman.hpp, and the greedy
+// actions of consecutive sweeps compared for the policy changes.
+class NativeBackend {
+ public:
+  NativeBackend(const FactoredMdp& mdp, const SolverOptions& options, int threads)
+      : mdp_(mdp),
+        threads_(threads),
+        gamma_(detail::Gamma(mdp)),
+        values_(detail::StartValues(mdp, options)),
+        expected_(mdp.num_states()),
+        next_(mdp.num_states()),
+        best_(static_cast<std::size_t>(mdp.num_states()), -1),
+        previous_(best_) {}
+
+  detail::SweepBounds Sweep(int iteration) {
+    detail::Expectation(mdp_, values_.data(), expected_.data(), threads_);
+    detail::Greedy(mdp_, gamma_, expected_.data(), next_.data(), best_.data(), nullptr, 0.0,
+                   threads_);
+    detail::SweepBounds b;
+    b.lo = std::numeric_limits<double>::infinity();
+    b.hi = -b.lo;
+    int64_t changed = 0;
+    for (int64_t i = 0; i < mdp_.num_states(); ++i) {
+      const double d = next_(i) - values_(i);
+      b.lo = std::min(b.lo, d);
+      b.hi = std::max(b.hi, d);
+      changed += best_[static_cast<std::size_t>(i)] != previous_[static_cast<std::size_t>(i)];
+    }
+    b.policy_changes = iteration > 1 ? changed : -1;
+    std::swap(best_, previous_);
+    return b;
+  }
+  void Accept() { values_.swap(next_); }
+  void Add(double c) { values_.array() += c; }
+  void Relax(double relaxation) { values_ += relaxation * (next_ - values_); }
+  void Pin(int64_t state) {
+    const double pin = values_(state);
+    values_.array() -= pin;
+  }
+  Eigen::VectorXd& values() { return values_; }
+
+ private:
+  const FactoredMdp& mdp_;
+  const int threads_;
+  const double gamma_;
+  // All workspace once; the sweep allocates nothing.
+  Eigen::VectorXd values_, expected_, next_;
+  std::vector<int64_t> best_, previous_;
+};
+
 MdpSolution ValueIterationNative(const FactoredMdp& mdp, const SolverOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   MdpSolution sol;
   sol.method = "value iteration";
   const int threads = detail::ResolveThreads(options.num_threads);
   sol.num_threads = threads;
-  const int64_t n = mdp.num_states();
-  const bool discounted = mdp.criterion == Criterion::kDiscounted;
-  const double gamma = detail::Gamma(mdp);
-  const int64_t ref = options.reference_state;
-
-  // All workspace once; the sweep allocates nothing.
-  Eigen::VectorXd values =
-      options.initial_values.size() > 0 ? options.initial_values : Eigen::VectorXd::Zero(n);
-  if (!discounted) {
-    const double pin = values(ref);
-    values.array() -= pin;
-  }
-  Eigen::VectorXd expected(n), next(n);
-  std::vector<int64_t> best(static_cast<std::size_t>(n), -1), previous(best);
-
-  sol.status = Status::kMaxIterations;
-  for (int it = 1; it <= options.max_iterations; ++it) {
-    detail::Expectation(mdp, values.data(), expected.data(), threads);
-    detail::Greedy(mdp, gamma, expected.data(), next.data(), best.data(), nullptr, 0.0, threads);
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    int64_t changed = 0;
-    for (int64_t i = 0; i < n; ++i) {
-      const double d = next(i) - values(i);
-      lo = std::min(lo, d);
-      hi = std::max(hi, d);
-      changed += best[static_cast<std::size_t>(i)] != previous[static_cast<std::size_t>(i)];
-    }
-    IterationRecord r;
-    r.iteration = it;
-    r.change = std::max(std::abs(lo), std::abs(hi));
-    r.policy_changes = it > 1 ? changed : -1;
-    std::swap(best, previous);
-    bool done;
-    if (discounted) {
-      // MacQueen: T J + gamma/(1-gamma) min(TJ - J) <= J* <= T J + gamma/(1-gamma) max(TJ - J).
-      const double f = gamma / (1.0 - gamma);
-      r.lower = f * lo;
-      r.upper = f * hi;
-      values.swap(next);
-      done = r.upper - r.lower <= 2.0 * options.tolerance;
-      if (done) values.array() += 0.5 * (r.lower + r.upper);
-    } else {
-      // Odoni: min(T h - h) <= rho* <= max(T h - h), for any h of a unichain problem.
-      r.lower = lo;
-      r.upper = hi;
-      done = r.upper - r.lower <= 2.0 * options.tolerance;
-      if (done) {
-        sol.average_cost = 0.5 * (lo + hi);
-        values.swap(next);
-      } else {
-        values += options.relaxation * (next - values);
-      }
-      const double pin = values(ref);
-      values.array() -= pin;
-    }
-    r.seconds = detail::SecondsSince(start);
-    sol.history.push_back(r);
-    if (options.callback) options.callback(r);
-    sol.iterations = it;
-    if (done) {
-      sol.status = Status::kConverged;
-      break;
-    }
-  }
-  if (sol.status == Status::kMaxIterations) {
-    detail::SetMaxIterationsMessage(options, discounted, &sol, &sol.average_cost);
-  }
-  sol.values = std::move(values);
+  NativeBackend backend(mdp, options, threads);
+  detail::RunValueIteration(mdp, options, start, backend, &sol);
+  sol.values = std::move(backend.values());
   detail::SetGreedyPolicy(mdp, threads, &sol);
   sol.seconds = detail::SecondsSince(start);
   return sol;

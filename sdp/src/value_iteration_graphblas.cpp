@@ -22,6 +22,7 @@ extern "C" {
 
 #include "detail/bellman.hpp"
 #include "detail/solve_common.hpp"
+#include "detail/value_iteration_loop.hpp"
 
 namespace dpem::sdp::detail {
 
@@ -84,6 +85,66 @@ double Reduce(GrB_Monoid monoid, const Vector& v) {
   return out;
 }
 
+// The GraphBLAS backend of RunValueIteration: J, T J and T J - J as GraphBLAS vectors, the
+// sweep as the three products above.
+class GraphBlasBackend {
+ public:
+  GraphBlasBackend(const Matrix& k, const Matrix& w, const Matrix& g, GrB_Index n,
+                   GrB_Index n_actions, const Eigen::VectorXd& start_values)
+      : k_(k), w_(w), g_(g) {
+    for (Vector* v : {&j_, &tj_, &e_, &d_}) {
+      Check(GrB_Vector_new(&v->v, GrB_FP64, n), "vector allocation");
+    }
+    Check(GrB_Vector_new(&q_.v, GrB_FP64, n_actions), "vector allocation");
+    std::vector<GrB_Index> index(static_cast<std::size_t>(n));
+    std::iota(index.begin(), index.end(), GrB_Index{0});
+    Check(GrB_Vector_build_FP64(j_.v, index.data(), start_values.data(), n, GrB_PLUS_FP64),
+          "vector build");
+  }
+
+  SweepBounds Sweep(int /*iteration*/) {
+    Check(GrB_mxv(e_.v, nullptr, nullptr, GrB_PLUS_TIMES_SEMIRING_FP64, k_.m, j_.v, nullptr),
+          "K J");
+    Check(GrB_mxv(q_.v, nullptr, nullptr, GrB_PLUS_TIMES_SEMIRING_FP64, w_.m, e_.v, nullptr),
+          "W e");
+    Check(GrB_mxv(tj_.v, nullptr, nullptr, GrB_MIN_PLUS_SEMIRING_FP64, g_.m, q_.v, nullptr), "G q");
+    Check(
+        GrB_Vector_eWiseAdd_BinaryOp(d_.v, nullptr, nullptr, GrB_MINUS_FP64, tj_.v, j_.v, nullptr),
+        "T J - J");
+    SweepBounds b;  // the policy changes are not counted here
+    b.lo = Reduce(GrB_MIN_MONOID_FP64, d_);
+    b.hi = Reduce(GrB_MAX_MONOID_FP64, d_);
+    return b;
+  }
+  void Accept() { std::swap(j_.v, tj_.v); }
+  void Add(double c) {
+    Check(
+        GrB_Vector_apply_BinaryOp2nd_FP64(j_.v, nullptr, nullptr, GrB_PLUS_FP64, j_.v, c, nullptr),
+        "midpoint");
+  }
+  // h <- h + relaxation (T h - h), with T h - h from the sweep.
+  void Relax(double relaxation) {
+    Check(GrB_Vector_apply_BinaryOp2nd_FP64(d_.v, nullptr, nullptr, GrB_TIMES_FP64, d_.v,
+                                            relaxation, nullptr),
+          "relaxation");
+    Check(GrB_Vector_eWiseAdd_BinaryOp(j_.v, nullptr, nullptr, GrB_PLUS_FP64, j_.v, d_.v, nullptr),
+          "update");
+  }
+  void Pin(int64_t state) {
+    double h_ref = 0.0;
+    Check(GrB_Vector_extractElement_FP64(&h_ref, j_.v, static_cast<GrB_Index>(state)),
+          "reference value");
+    Check(GrB_Vector_apply_BinaryOp2nd_FP64(j_.v, nullptr, nullptr, GrB_MINUS_FP64, j_.v, h_ref,
+                                            nullptr),
+          "normalization");
+  }
+  const Vector& values() const { return j_; }
+
+ private:
+  const Matrix &k_, &w_, &g_;
+  Vector j_, tj_, e_, q_, d_;
+};
+
 }  // namespace
 
 MdpSolution ValueIterationGraphBlas(const FactoredMdp& mdp, const SolverOptions& options) {
@@ -92,12 +153,10 @@ MdpSolution ValueIterationGraphBlas(const FactoredMdp& mdp, const SolverOptions&
   sol.method = "value iteration (GraphBLAS)";
   const int threads = ResolveThreads(options.num_threads);
   sol.num_threads = threads;
-  const bool discounted = mdp.criterion == Criterion::kDiscounted;
   const double gamma = Gamma(mdp);
   const int64_t n = mdp.num_states();
   const int64_t n_actions = mdp.num_actions();
   const int n_nodes = mdp.num_nodes;
-  const auto ref = static_cast<GrB_Index>(options.reference_state);
   try {
     InitializeOnce();
     Check(GxB_Global_Option_set_INT32(GxB_GLOBAL_NTHREADS, threads), "thread setting");
@@ -152,91 +211,16 @@ MdpSolution ValueIterationGraphBlas(const FactoredMdp& mdp, const SolverOptions&
       Build(g, static_cast<GrB_Index>(n), static_cast<GrB_Index>(n_actions), i, j, x);
     }
 
-    Vector j, tj, e, q, d;
-    for (Vector* v : {&j, &tj, &e, &d}) {
-      Check(GrB_Vector_new(&v->v, GrB_FP64, static_cast<GrB_Index>(n)), "vector allocation");
-    }
-    Check(GrB_Vector_new(&q.v, GrB_FP64, static_cast<GrB_Index>(n_actions)), "vector allocation");
-    {
-      std::vector<GrB_Index> index(static_cast<std::size_t>(n));
-      std::iota(index.begin(), index.end(), GrB_Index{0});
-      Eigen::VectorXd start_values =
-          options.initial_values.size() > 0 ? options.initial_values : Eigen::VectorXd::Zero(n);
-      if (!discounted) {
-        const double pin = start_values(static_cast<Eigen::Index>(ref));
-        start_values.array() -= pin;
-      }
-      Check(GrB_Vector_build_FP64(j.v, index.data(), start_values.data(), static_cast<GrB_Index>(n),
-                                  GrB_PLUS_FP64),
-            "vector build");
-    }
-
-    sol.status = Status::kMaxIterations;
-    double average = std::numeric_limits<double>::quiet_NaN();
-    for (int it = 1; it <= options.max_iterations; ++it) {
-      Check(GrB_mxv(e.v, nullptr, nullptr, GrB_PLUS_TIMES_SEMIRING_FP64, k.m, j.v, nullptr), "K J");
-      Check(GrB_mxv(q.v, nullptr, nullptr, GrB_PLUS_TIMES_SEMIRING_FP64, w.m, e.v, nullptr), "W e");
-      Check(GrB_mxv(tj.v, nullptr, nullptr, GrB_MIN_PLUS_SEMIRING_FP64, g.m, q.v, nullptr), "G q");
-      Check(GrB_Vector_eWiseAdd_BinaryOp(d.v, nullptr, nullptr, GrB_MINUS_FP64, tj.v, j.v, nullptr),
-            "T J - J");
-      const double lo = Reduce(GrB_MIN_MONOID_FP64, d);
-      const double hi = Reduce(GrB_MAX_MONOID_FP64, d);
-      IterationRecord r;
-      r.iteration = it;
-      r.change = std::max(std::abs(lo), std::abs(hi));
-      bool done;
-      if (discounted) {
-        const double f = gamma / (1.0 - gamma);
-        r.lower = f * lo;
-        r.upper = f * hi;
-        std::swap(j.v, tj.v);
-        done = r.upper - r.lower <= 2.0 * options.tolerance;
-        if (done) {
-          Check(GrB_Vector_apply_BinaryOp2nd_FP64(j.v, nullptr, nullptr, GrB_PLUS_FP64, j.v,
-                                                  0.5 * (r.lower + r.upper), nullptr),
-                "midpoint");
-        }
-      } else {
-        r.lower = lo;
-        r.upper = hi;
-        done = r.upper - r.lower <= 2.0 * options.tolerance;
-        if (done) {
-          average = 0.5 * (lo + hi);
-          std::swap(j.v, tj.v);
-        } else {
-          // h <- h + relaxation (T h - h)
-          Check(GrB_Vector_apply_BinaryOp2nd_FP64(d.v, nullptr, nullptr, GrB_TIMES_FP64, d.v,
-                                                  options.relaxation, nullptr),
-                "relaxation");
-          Check(
-              GrB_Vector_eWiseAdd_BinaryOp(j.v, nullptr, nullptr, GrB_PLUS_FP64, j.v, d.v, nullptr),
-              "update");
-        }
-        double h_ref = 0.0;
-        Check(GrB_Vector_extractElement_FP64(&h_ref, j.v, ref), "reference value");
-        Check(GrB_Vector_apply_BinaryOp2nd_FP64(j.v, nullptr, nullptr, GrB_MINUS_FP64, j.v, h_ref,
-                                                nullptr),
-              "normalization");
-      }
-      r.seconds = SecondsSince(start);
-      sol.history.push_back(r);
-      if (options.callback) options.callback(r);
-      sol.iterations = it;
-      if (done) {
-        sol.status = Status::kConverged;
-        break;
-      }
-    }
-    if (sol.status == Status::kMaxIterations) {
-      SetMaxIterationsMessage(options, discounted, &sol, &average);
-    }
-    sol.average_cost = average;
+    GraphBlasBackend backend(k, w, g, static_cast<GrB_Index>(n), static_cast<GrB_Index>(n_actions),
+                             StartValues(mdp, options));
+    RunValueIteration(mdp, options, start, backend, &sol);
 
     sol.values = Eigen::VectorXd::Zero(n);
     std::vector<GrB_Index> index(static_cast<std::size_t>(n));
     std::vector<double> x(static_cast<std::size_t>(n));
     GrB_Index count = static_cast<GrB_Index>(n);
-    Check(GrB_Vector_extractTuples_FP64(index.data(), x.data(), &count, j.v), "extraction");
+    Check(GrB_Vector_extractTuples_FP64(index.data(), x.data(), &count, backend.values().v),
+          "extraction");
     for (GrB_Index t = 0; t < count; ++t) sol.values(static_cast<Eigen::Index>(index[t])) = x[t];
   } catch (const GraphBlasError& err) {
     sol.status = err.info() == GrB_OUT_OF_MEMORY ? Status::kTooLarge : Status::kInvalidInput;
