@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -19,20 +20,11 @@ struct Scratch {
       battery_power, battery_current, through_force;
   Mask moves, motor_ok, battery_ok;
   void Resize(Eigen::Index n) {
-    for (Array* a : {&v_next, &dt, &mean_speed, &motor_speed, &motor_torque, &max_torque,
-                     &min_torque, &motor_power, &battery_power, &battery_current, &through_force}) {
-      if (a->size() != n) a->resize(n);
-    }
-    for (Mask* m : {&moves, &motor_ok, &battery_ok}) {
-      if (m->size() != n) m->resize(n);
-    }
+    ResizeEach(n, v_next, dt, mean_speed, motor_speed, motor_torque, max_torque, min_torque,
+               motor_power, battery_power, battery_current, through_force, moves, motor_ok,
+               battery_ok);
   }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
@@ -82,7 +74,7 @@ std::vector<std::string> EcoDrivingModel::signal_names() const {
 
 void EcoDrivingModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   const double ds = stage.h, alpha = stage.w[0], r = vehicle_.wheel_radius;
   const double* v = pairs.x[0];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "detail/thread_scratch.hpp"
 #include "dpem/models/vehicle.hpp"
 #include "dpem/problems/signals.hpp"
 
@@ -18,17 +19,9 @@ struct Scratch {
   Array flywheel_power, brake_power, shaft_power, loss, next;
   Mask ok;
   void Resize(Eigen::Index n) {
-    for (Array* a : {&flywheel_power, &brake_power, &shaft_power, &loss, &next}) {
-      if (a->size() != n) a->resize(n);
-    }
-    if (ok.size() != n) ok.resize(n);
+    ResizeEach(n, flywheel_power, brake_power, shaft_power, loss, next, ok);
   }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
@@ -57,7 +50,7 @@ std::vector<std::string> FlywheelHybridModel::signal_names() const {
 void FlywheelHybridModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
   const int k = stage.k;
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   const double h = stage.h, p_w = wheel_power_(k), eta = cvt_efficiency_;
   const models::FlywheelParameters& f = flywheel_.parameters();

@@ -1,6 +1,7 @@
 #include "detail/fuel_cell_hev_model.hpp"
 
 #include "detail/soc_pairs.hpp"
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -17,16 +18,8 @@ struct Scratch {
   Array battery_power;
   Mask ok;
   BatteryPairs battery;  // the signals' battery at every pair
-  void Resize(Eigen::Index n) {
-    if (battery_power.size() != n) battery_power.resize(n);
-    if (ok.size() != n) ok.resize(n);
-  }
+  void Resize(Eigen::Index n) { ResizeEach(n, battery_power, ok); }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
@@ -45,10 +38,7 @@ ElectricDrive FuelCellHevDrive(const FuelCellHevParams& p) {
 }
 
 void FuelCellOperation::Resize(Eigen::Index n) {
-  for (Array* a : {&current, &hydrogen_rate, &on, &bus_power}) {
-    if (a->size() != n) a->resize(n);
-  }
-  if (feasible.size() != n) feasible.resize(n);
+  ResizeEach(n, current, hydrogen_rate, on, bus_power, feasible);
 }
 
 void EvaluateFuelCell(const models::FuelCellSystem& system, double min_power,
@@ -95,7 +85,7 @@ std::vector<std::string> FuelCellHevModel::signal_names() const {
 void FuelCellHevModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& inputs,
                                     double* stage_values) const {
   const Eigen::Index n = static_cast<Eigen::Index>(inputs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   FuelCellOperation& f = s.fuel_cell;
   EvaluateFuelCell(fuel_cell_, min_power_, dcdc_efficiency_, inputs.u[0], n, f);
@@ -124,7 +114,7 @@ void FuelCellHevModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs
 void FuelCellHevModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
   const int k = stage.k;
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   FuelCellOperation& f = s.fuel_cell;
   EvaluateFuelCell(fuel_cell_, min_power_, dcdc_efficiency_, pairs.u[0], n, f);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "detail/soc_pairs.hpp"
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -25,31 +26,18 @@ struct Scratch {
   std::vector<int32_t> index_of;
   Array was_on, previous_gear;  // StateShift: the present labels as every pair's state
   void Resize(Eigen::Index n) {
-    for (Array* a : {&current, &soc_rate, &was_on, &previous_gear}) {
-      if (a->size() != n) a->resize(n);
-    }
-    if (feasible.size() != n) feasible.resize(n);
-    if (static_cast<Eigen::Index>(index_of.size()) < n)
-      index_of.resize(static_cast<std::size_t>(n));
+    ResizeEach(n, current, soc_rate, was_on, previous_gear, feasible);
+    GrowEach(n, index_of);
   }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
 void ParallelOperation::Resize(Eigen::Index n) {
-  for (Array* a : {&shaft_speed, &engine_speed, &engine_torque, &motor_torque, &fuel_rate,
-                   &motor_electric_power, &battery_power, &engine_on, &gear, &wheel_power,
-                   &friction_brake_power, &gearbox_loss, &clutch_loss, &inertia_power}) {
-    if (a->size() != n) a->resize(n);
-  }
-  for (Mask* m : {&feasible, &engine_feasible, &motor_feasible}) {
-    if (m->size() != n) m->resize(n);
-  }
+  ResizeEach(n, shaft_speed, engine_speed, engine_torque, motor_torque, fuel_rate,
+             motor_electric_power, battery_power, engine_on, gear, wheel_power,
+             friction_brake_power, gearbox_loss, clutch_loss, inertia_power, feasible,
+             engine_feasible, motor_feasible);
 }
 
 ParallelHevModel::ParallelHevModel(const ParallelHevParams& params, StageDemand demand)
@@ -160,7 +148,7 @@ void ParallelHevModel::Operate(int k, const double* split, const double* gear, E
 void ParallelHevModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& inputs,
                                     double* stage_values) const {
   const Eigen::Index n = static_cast<Eigen::Index>(inputs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   ParallelOperation& op = s.op;
   Operate(stage.k, inputs.u[0], gear_by_dp_ ? inputs.u[1] : nullptr, n, op);
@@ -213,7 +201,7 @@ bool ParallelHevModel::StateShift(const dp::Stage&, const dp::InputSet& inputs,
   const int64_t n = inputs.size;
   SocStateIncrement(inputs, stage_values, next[0], cost, feasible);
   // Evaluate's rules for the discrete states, every combination starting from `labels`.
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(static_cast<Eigen::Index>(n));
   const double* x[3] = {nullptr, nullptr, nullptr};
   if (engine_state_) {
@@ -252,7 +240,7 @@ void ParallelHevModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs
 
 void ParallelHevModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   ParallelOperation& op = s.op;
   Operate(stage.k, pairs.u[0], gear_by_dp_ ? pairs.u[1] : nullptr, n, op);

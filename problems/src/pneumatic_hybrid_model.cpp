@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -30,29 +31,16 @@ struct Scratch {
   Mask ok;
   std::vector<uint8_t> feasible;
   void Reserve(Eigen::Index n) {
-    for (Array* a : {&mode, &speed, &torque, &scale, &fuel, &air, &air_total}) {
-      if (a->size() < n) a->resize(n);
-    }
-    if (ok.size() < n) ok.resize(n);
-    if (static_cast<Eigen::Index>(feasible.size()) < n)
-      feasible.resize(static_cast<std::size_t>(n));
+    GrowEach(n, mode, speed, torque, scale, fuel, air, air_total, ok, feasible);
   }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
 void PneumaticOperation::Resize(Eigen::Index n) {
-  for (Array* a : {&mode, &setting, &engine_speed, &engine_torque, &fuel_rate, &eval_mode,
-                   &eval_torque, &air_scale, &friction_brake_power, &gearbox_loss, &clutch_loss,
-                   &inertia_power, &engine_on}) {
-    if (a->size() != n) a->resize(n);
-  }
-  if (feasible.size() != n) feasible.resize(n);
+  ResizeEach(n, mode, setting, engine_speed, engine_torque, fuel_rate, eval_mode, eval_torque,
+             air_scale, friction_brake_power, gearbox_loss, clutch_loss, inertia_power, engine_on,
+             feasible);
 }
 
 PneumaticHybridModel::PneumaticHybridModel(const PneumaticHybridParams& params, StageDemand demand)
@@ -240,7 +228,7 @@ void PneumaticHybridModel::Operate(int k, const double* mode, const double* sett
 void PneumaticHybridModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& inputs,
                                         double* stage_values) const {
   const Eigen::Index n = static_cast<Eigen::Index>(inputs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   PneumaticOperation& op = s.op;
   Operate(stage.k, inputs.u[0], inputs.u[1], n, op);
   Map(stage_values + kFuel * n, n) = op.fuel_rate * stage.h;
@@ -252,7 +240,7 @@ void PneumaticHybridModel::PrepareStage(const dp::Stage& stage, const dp::InputS
 }
 
 void PneumaticHybridModel::AirFlow(int k, double h, const double* pressure, Eigen::Index n) const {
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   const PneumaticStage& st = stages_[static_cast<std::size_t>(k)];
   const ConstMap p(pressure, n);
   // One call for all pairs: the engine evaluates each mode present over its points; -1 (no
@@ -281,7 +269,7 @@ void PneumaticHybridModel::Evaluate(const dp::Stage& stage, const dp::PairSet& p
     return;
   }
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Reserve(n);
   const int64_t stride = pairs.stage_values_stride;
   const double* fuel = pairs.stage_values + kFuel * stride;
@@ -312,7 +300,7 @@ void PneumaticHybridModel::Evaluate(const dp::Stage& stage, const dp::PairSet& p
 
 void PneumaticHybridModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Reserve(n);
   PneumaticOperation& op = s.op;
   Operate(stage.k, pairs.u[0], pairs.u[1], n, op);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "detail/soc_pairs.hpp"
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -25,34 +26,17 @@ struct Scratch {
   Array current, soc_rate;
   BatteryPairs battery;  // the signals' battery at every pair
   Mask feasible;
-  void Resize(Eigen::Index n) {
-    for (Array* a : {&current, &soc_rate}) {
-      if (a->size() != n) a->resize(n);
-    }
-    if (feasible.size() != n) feasible.resize(n);
-  }
+  void Resize(Eigen::Index n) { ResizeEach(n, current, soc_rate, feasible); }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
 void SplitOperation::Resize(Eigen::Index n) {
-  for (Array* a : {&engine_speed,     &engine_torque,   &engine_on,
-                   &engine_firing,    &fuel_rate,       &ring_speed,
-                   &ring_torque,      &generator_speed, &generator_torque,
-                   &generator_power,  &motor_torque,    &motor_power,
-                   &battery_power,    &wheel_power,     &friction_brake_power,
-                   &final_drive_loss, &inertia_power,   &scratch,
-                   &max_torque,       &min_torque}) {
-    if (a->size() != n) a->resize(n);
-  }
-  for (Mask* m : {&feasible, &engine_feasible, &generator_feasible, &motor_feasible}) {
-    if (m->size() != n) m->resize(n);
-  }
+  ResizeEach(n, engine_speed, engine_torque, engine_on, engine_firing, fuel_rate, ring_speed,
+             ring_torque, generator_speed, generator_torque, generator_power, motor_torque,
+             motor_power, battery_power, wheel_power, friction_brake_power, final_drive_loss,
+             inertia_power, scratch, max_torque, min_torque, feasible, engine_feasible,
+             generator_feasible, motor_feasible);
 }
 
 namespace {
@@ -169,7 +153,7 @@ void PowerSplitModel::Operate(int k, const double* speed, const double* torque, 
 void PowerSplitModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& inputs,
                                    double* stage_values) const {
   const Eigen::Index n = static_cast<Eigen::Index>(inputs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   SplitOperation& op = s.op;
   Operate(stage.k, inputs.u[0], inputs.u[1], n, op);
@@ -206,7 +190,7 @@ void PowerSplitModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs)
 
 void PowerSplitModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   SplitOperation& op = s.op;
   Operate(stage.k, pairs.u[0], pairs.u[1], n, op);

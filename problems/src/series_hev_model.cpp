@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "detail/soc_pairs.hpp"
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -21,26 +22,14 @@ struct Scratch {
   Array battery_power;
   Mask ok;
   BatteryPairs battery;  // the signals' battery at every pair
-  void Resize(Eigen::Index n) {
-    if (battery_power.size() != n) battery_power.resize(n);
-    if (ok.size() != n) ok.resize(n);
-  }
+  void Resize(Eigen::Index n) { ResizeEach(n, battery_power, ok); }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
 void GensetOperation::Resize(Eigen::Index n) {
-  for (Array* a : {&speed, &torque, &generator_torque, &fuel_rate, &generator_power, &engine_on}) {
-    if (a->size() != n) a->resize(n);
-  }
-  for (Mask* m : {&feasible, &generator_feasible}) {
-    if (m->size() != n) m->resize(n);
-  }
+  ResizeEach(n, speed, torque, generator_torque, fuel_rate, generator_power, engine_on, feasible,
+             generator_feasible);
 }
 
 SeriesTraction MakeSeriesTraction(const SeriesHevParams& params, const models::Cycle& cycle,
@@ -140,7 +129,7 @@ void SeriesHevModel::Genset(const double* power, const double* on, Eigen::Index 
 void SeriesHevModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& inputs,
                                   double* stage_values) const {
   const Eigen::Index n = static_cast<Eigen::Index>(inputs.size);
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   GensetOperation& g = s.genset;
   Genset(inputs.u[0], engine_state_ ? inputs.u[1] : nullptr, n, g);
@@ -170,7 +159,7 @@ void SeriesHevModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) 
 void SeriesHevModel::EvaluateSignals(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
   const int k = stage.k;
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   GensetOperation& g = s.genset;
   Genset(pairs.u[0], engine_state_ ? pairs.u[1] : nullptr, n, g);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "detail/soc_group.hpp"
+#include "detail/thread_scratch.hpp"
 
 namespace dpem::problems::detail {
 
@@ -16,18 +17,10 @@ struct SocScratch {
   models::Mask feasible;
   std::vector<uint8_t> bytes;
   void Resize(Eigen::Index n) {
-    for (models::Array* a : {&power, &current, &soc_rate}) {
-      if (a->size() != n) a->resize(n);
-    }
-    if (feasible.size() != n) feasible.resize(n);
-    if (static_cast<Eigen::Index>(bytes.size()) < n) bytes.resize(static_cast<std::size_t>(n));
+    ResizeEach(n, power, current, soc_rate, feasible);
+    GrowEach(n, bytes);
   }
 };
-
-SocScratch& ThreadSocScratch() {
-  thread_local SocScratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
@@ -40,7 +33,7 @@ void WriteSocStageValues(const models::Battery& battery, bool constant_battery, 
   Map first(stage_values + kSocChangeOrPower * n, n), fuel(stage_values + kFuel * n, n);
   Map ok(stage_values + kFeasible * n, n), engine_on(stage_values + kEngineOn * n, n);
   if (constant_battery) {
-    SocScratch& s = ThreadSocScratch();
+    SocScratch& s = ThreadLocal<SocScratch>();
     s.Resize(n);
     battery.Current(ocv, r_dis, r_chg, battery_power, s.current, s.feasible);
     battery.SocRate(s.current, s.soc_rate);
@@ -76,11 +69,8 @@ void EvaluateBatteryPairs(const models::Battery& battery, bool constant_battery,
                           double r_dis, double r_chg, const dp::Stage& stage,
                           const dp::PairSet& pairs, const models::Array& power, BatteryPairs* out) {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
-  for (models::Array* a :
-       {&out->ocv, &out->r_dis, &out->r_chg, &out->current, &out->soc_rate, &out->resistance}) {
-    if (a->size() != n) a->resize(n);
-  }
-  if (out->feasible.size() != n) out->feasible.resize(n);
+  ResizeEach(n, out->ocv, out->r_dis, out->r_chg, out->current, out->soc_rate, out->resistance,
+             out->feasible);
   const Eigen::Map<const models::Array> soc(pairs.x[0], n);
   const models::BatteryParameters& b = battery.parameters();
   for (Eigen::Index p = 0; p < n; ++p) {
@@ -107,7 +97,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   if (constant_battery && pairs.num_set_inputs == stride) {
     // Groups run through the combinations in order: contiguous loops the compiler vectorizes,
     // and the feasibility converted to bytes once for all groups.
-    SocScratch& scratch = ThreadSocScratch();
+    SocScratch& scratch = ThreadLocal<SocScratch>();
     scratch.Resize(static_cast<Eigen::Index>(stride));
     uint8_t* ok_bytes = scratch.bytes.data();
     for (int64_t j = 0; j < stride; ++j) ok_bytes[j] = feasible[j] != 0.0;
@@ -129,7 +119,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   } else {
     // The OCV and resistances depend on the SOC: once per state group (the node values), then
     // the current over the group's inputs.
-    SocScratch& s = ThreadSocScratch();
+    SocScratch& s = ThreadLocal<SocScratch>();
     const int64_t group = pairs.num_set_inputs;
     s.Resize(static_cast<Eigen::Index>(group));
     const models::BatteryParameters& b = battery.parameters();

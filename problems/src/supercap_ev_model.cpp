@@ -1,5 +1,6 @@
 #include "detail/supercap_ev_model.hpp"
 
+#include "detail/thread_scratch.hpp"
 #include "dpem/problems/signals.hpp"
 
 namespace dpem::problems::detail {
@@ -16,20 +17,10 @@ struct Scratch {
   Array source_power, battery_power, battery_current, resistance, supercap_power, supercap_current;
   Mask battery_ok, link_ok, supercap_ok;
   void Resize(Eigen::Index n) {
-    for (Array* a : {&source_power, &battery_power, &battery_current, &resistance, &supercap_power,
-                     &supercap_current}) {
-      if (a->size() != n) a->resize(n);
-    }
-    for (Mask* m : {&battery_ok, &link_ok, &supercap_ok}) {
-      if (m->size() != n) m->resize(n);
-    }
+    ResizeEach(n, source_power, battery_power, battery_current, resistance, supercap_power,
+               supercap_current, battery_ok, link_ok, supercap_ok);
   }
 };
-
-Scratch& ThreadScratch() {
-  thread_local Scratch scratch;
-  return scratch;
-}
 
 }  // namespace
 
@@ -66,7 +57,7 @@ void SupercapEvModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& i
                                    double* stage_values) const {
   const Eigen::Index n = static_cast<Eigen::Index>(inputs.size);
   const int k = stage.k;
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   const ConstMap dcdc_power(inputs.u[0], n);
   Map supercap_power(stage_values + kSupercapPower * n, n), cost(stage_values + kCost * n, n);
@@ -91,7 +82,7 @@ void SupercapEvModel::PrepareStage(const dp::Stage& stage, const dp::InputSet& i
 void SupercapEvModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
   const Eigen::Index n = static_cast<Eigen::Index>(pairs.size);
   const int k = stage.k;
-  Scratch& s = ThreadScratch();
+  Scratch& s = ThreadLocal<Scratch>();
   s.Resize(n);
   for (Eigen::Index p = 0; p < n; ++p) s.supercap_power(p) = pairs.stage_value(kSupercapPower, p);
   const ConstMap voltage(pairs.x[0], n);
