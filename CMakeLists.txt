@@ -44,6 +44,10 @@ configure_file(cmake/version.hpp.in "${DPEM_GENERATED_INCLUDE_DIR}/dpem/version.
 foreach(dir dp models problems controllers sdp)
   add_subdirectory(${dir})
 endforeach()
+# What dpem's own executables (not its libraries) do at start: for the CLI and the benchmarks.
+if(DPEM_BUILD_CLI OR DPEM_BUILD_BENCHMARKS)
+  add_subdirectory(startup)
+endif()
 if(DPEM_BUILD_CLI)
   add_subdirectory(apps)
 endif()

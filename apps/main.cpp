@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "dpem/dp/openmp_wait.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
+#include "dpem/startup/openmp_wait.hpp"
 #include "dpem/version.hpp"
 #include "interrupt.hpp"
 #include "memory_budget.hpp"
@@ -139,7 +139,7 @@ bool UnknownCommand(int argc, char** argv, const CLI::App& app) {
 
 int main(int argc, char** argv) {
   using namespace dpem::cli;
-  dpem::dp::PreferShortOpenMpSpinning(argv);
+  dpem::startup::PreferShortOpenMpSpinning(argv);
   CLI::App app{
       "dpem: optimal energy management of vehicle propulsion systems by dynamic "
       "programming (Guzzella & Sciarretta, Vehicle Propulsion Systems)"};

@@ -2,7 +2,7 @@
 
 # The DP core on the parallel HEV: grids, variants, the kernel floor, more states, scaling.
 add_executable(dp_benchmark dp_benchmark.cpp kernel_floor.cpp nd_floor.cpp)
-target_link_libraries(dp_benchmark PRIVATE dpem::problems OpenMP::OpenMP_CXX)
+target_link_libraries(dp_benchmark PRIVATE dpem::problems dpem::startup OpenMP::OpenMP_CXX)
 target_compile_options(dp_benchmark PRIVATE -Wno-psabi)
 # The kernel floor with rules calls dp's internal fast-path kernel.
 target_include_directories(dp_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/dp/src")

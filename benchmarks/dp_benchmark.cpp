@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "dpem/dp.hpp"
-#include "dpem/dp/openmp_wait.hpp"
 #include "dpem/models/builtin_cycles.hpp"
 #include "dpem/models/data_directory.hpp"
 #include "dpem/problems/parallel_hev.hpp"
+#include "dpem/startup/openmp_wait.hpp"
 #include "kernel_floor.hpp"
 #include "nd_floor.hpp"
 
@@ -378,7 +378,7 @@ void ScalingTable(bool quick) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  dp::PreferShortOpenMpSpinning(argv);
+  dpem::startup::PreferShortOpenMpSpinning(argv);
   bool quick = false;
   std::string only;  // one table: grids, variants, floor, soc-tables, states, generic or scaling
   for (int i = 1; i < argc; ++i) {

@@ -1,10 +1,10 @@
-#include "dpem/dp/openmp_wait.hpp"
+#include "dpem/startup/openmp_wait.hpp"
 
 #include <unistd.h>
 
 #include <cstdlib>
 
-namespace dpem::dp {
+namespace dpem::startup {
 
 void PreferShortOpenMpSpinning(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
@@ -12,4 +12,4 @@ void PreferShortOpenMpSpinning(char** argv) {
   ::execv("/proc/self/exe", argv);  // returns only on failure
 }
 
-}  // namespace dpem::dp
+}  // namespace dpem::startup
