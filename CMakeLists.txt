@@ -15,7 +15,8 @@ option(DPEM_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(DPEM_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(DPEM_BUILD_CLI "Build the dpem command line" ${PROJECT_IS_TOP_LEVEL})
 option(DPEM_INSTALL "Install the libraries, headers, command line and CMake package" ${PROJECT_IS_TOP_LEVEL})
-# The reference data (driving cycles, component maps) when DPEM_DATA_DIR is not set at run time.
+# The reference data (driving cycles, component maps): the last place looked at run time, after
+# DPEM_DATA_DIR and the folders relative to the binary (models::DataDirectory; README "Set-up").
 get_filename_component(dpem_data_dir_guess "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(DPEM_DEFAULT_DATA_DIR "${dpem_data_dir_guess}" CACHE PATH
     "The reference data directory used when DPEM_DATA_DIR is not set")
@@ -72,4 +73,9 @@ endif()
 
 if(DPEM_INSTALL)
   include(DpemPackage)
+  # The reference data beside the installed binary (PREFIX/share/dpem/data), where DataDirectory
+  # looks relative to it, so that an installed dpem needs neither the checkout nor DPEM_DATA_DIR.
+  if(IS_DIRECTORY "${DPEM_DEFAULT_DATA_DIR}")
+    install(DIRECTORY "${DPEM_DEFAULT_DATA_DIR}/" DESTINATION "${CMAKE_INSTALL_DATADIR}/dpem/data")
+  endif()
 endif()

@@ -118,7 +118,8 @@ constexpr const char* kFooter = R"(Exit codes:
   3  infeasible, or the final state constraint violated, or a controller stopped
 
 Environment:
-  DPEM_DATA_DIR     the reference data directory (driving cycles, component maps)
+  DPEM_DATA_DIR     the reference data directory (driving cycles, component maps; default:
+                    beside the binary, else the folder the build was configured with)
   DPEM_PYTHON       the Python that draws the plots of compare (needs matplotlib)
   DPEM_PLOT_SCRIPT  the plot script of compare (default: the installed or source copy)
   OMP_NUM_THREADS, OMP_WAIT_POLICY   OpenMP threads; passive keeps idle threads from spinning)";

@@ -45,8 +45,9 @@ __all__ = [
 
 
 def data_directory():
-    """Where reference data is read from: $DPEM_DATA_DIR when set, else ../shared/data beside
-    the source checkout (the same rule as the C++ code)."""
+    """Where reference data is read from: $DPEM_DATA_DIR when set, else a folder found relative
+    to this module (PREFIX/share/dpem/data, or ../shared/data beside the checkout of its build
+    tree), else the folder the build was configured with (the same rule as the C++ code)."""
     return _dpem.data_directory()
 
 

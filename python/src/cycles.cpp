@@ -179,8 +179,9 @@ void RegisterCycles(py::module_& m) {
       "Every cycle known by name (built-in, then the reference data's), as dicts.");
   m.def(
       "data_directory", [] { return models::DataDirectory().string(); },
-      "Where reference data is read from: $DPEM_DATA_DIR when set, else ../shared/data beside "
-      "the source checkout.");
+      "Where reference data is read from: $DPEM_DATA_DIR when set, else a folder found relative "
+      "to this module (PREFIX/share/dpem/data, or ../shared/data beside the checkout of its build "
+      "tree), else the folder the build was configured with.");
   m.def(
       "data_file", [](const std::string& relative) { return models::DataFile(relative).string(); },
       py::arg("relative"), "A file of the reference data directory, e.g. 'cycles/ftp75.csv'.");
