@@ -8,13 +8,24 @@ if(TARGET dpem::sdp)
   target_link_libraries(dpem PRIVATE dpem::sdp)
   target_compile_definitions(dpem PRIVATE DPEM_HAVE_SDP=1)
 endif()
-# The plot script the CLI runs after `compare`: installed beside the binary's prefix
-# (share/dpem), else found in the source tree.
-target_compile_definitions(dpem PRIVATE DPEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                        DPEM_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_DATADIR}/dpem/plot_compare.py")
+# The plot module the CLI runs after `compare` (the Python package's dpem/compare_plots.py, which
+# dpem.plot uses too): found relative to the binary, at BIN/../share/dpem/compare_plots.py, where
+# it is installed and where the build tree keeps a copy for BUILD/apps/dpem (even without the
+# Python bindings); else through the Python path. No source path is compiled in.
+set(dpem_plot_module_relative "${CMAKE_INSTALL_DATADIR}/dpem/compare_plots.py")
+target_compile_definitions(dpem PRIVATE
+                           DPEM_PLOT_MODULE_BESIDE_BINARY="${dpem_plot_module_relative}")
+set(dpem_plot_module_source "${PROJECT_SOURCE_DIR}/python/dpem/compare_plots.py")
+set(dpem_plot_module_copy "${PROJECT_BINARY_DIR}/${dpem_plot_module_relative}")
+add_custom_command(OUTPUT "${dpem_plot_module_copy}"
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${dpem_plot_module_source}"
+                           "${dpem_plot_module_copy}"
+                   DEPENDS "${dpem_plot_module_source}"
+                   COMMENT "share/dpem/compare_plots.py")
+add_custom_target(dpem_plot_module ALL DEPENDS "${dpem_plot_module_copy}")
+add_dependencies(dpem dpem_plot_module)
 dpem_configure_target(dpem PRECOMPILE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 if(DPEM_INSTALL)
   install(TARGETS dpem EXPORT dpemTargets RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-  install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_compare.py"
-          DESTINATION "${CMAKE_INSTALL_DATADIR}/dpem")
+  install(PROGRAMS "${dpem_plot_module_source}" DESTINATION "${CMAKE_INSTALL_DATADIR}/dpem")
 endif()

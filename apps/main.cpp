@@ -121,7 +121,8 @@ Environment:
   DPEM_DATA_DIR     the reference data directory (driving cycles, component maps; default:
                     beside the binary, else the folder the build was configured with)
   DPEM_PYTHON       the Python that draws the plots of compare (needs matplotlib)
-  DPEM_PLOT_SCRIPT  the plot script of compare (default: the installed or source copy)
+  DPEM_PLOT_SCRIPT  the plot module of compare (default: ../share/dpem/compare_plots.py
+                    beside the binary, else the dpem package on the Python path)
   OMP_NUM_THREADS, OMP_WAIT_POLICY   OpenMP threads; passive keeps idle threads from spinning)";
 
 // "A subcommand is required" would not name the word: an unknown first word is told as such.

@@ -27,6 +27,19 @@ int Run(const std::string& command) {
   return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The command's standard output, without the trailing newline; "" when it fails.
+std::string Output(const std::string& command) {
+  std::string out;
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+      out.append(buffer, n);
+    if (::pclose(pipe) != 0) return "";
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
 bool CanImportMatplotlib(const std::string& python) {
   return Run(Quote(python) + " -c 'import matplotlib' >/dev/null 2>&1") == 0;
 }
@@ -43,29 +56,39 @@ std::string FindPlotPython() {
   return "";
 }
 
-std::filesystem::path PlotScript() {
+std::filesystem::path PlotScript(const std::string& python) {
   if (const char* forced = std::getenv("DPEM_PLOT_SCRIPT")) return forced;
-  // An installed dpem (PREFIX/bin/dpem) has the script in PREFIX/share/dpem; a build tree's
-  // finds it in the sources.
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const std::filesystem::path installed =
-        exe.parent_path().parent_path() / DPEM_PLOT_SCRIPT_INSTALLED;
-    if (std::filesystem::exists(installed, ec)) return installed;
+    const std::filesystem::path beside =
+        exe.parent_path().parent_path() / DPEM_PLOT_MODULE_BESIDE_BINARY;
+    if (std::filesystem::is_regular_file(beside, ec)) return beside;
   }
-  return std::filesystem::path(DPEM_SOURCE_DIR) / "scripts" / "plot_compare.py";
+  if (python.empty()) return {};
+  // find_spec of a top-level package reads no code of it: dpem/__init__.py (and with it the
+  // compiled extension) is not imported.
+  const std::string where =
+      Output(Quote(python) +
+             " -c 'import importlib.util as u, os; s = u.find_spec(\"dpem\"); "
+             "print(os.path.join(list(s.submodule_search_locations)[0], \"compare_plots.py\") "
+             "if s and s.submodule_search_locations else \"\")' 2>/dev/null");
+  if (!where.empty() && std::filesystem::is_regular_file(where, ec)) return where;
+  return {};
 }
 
 std::string RunPlotScript(const std::filesystem::path& dir) {
-  const std::filesystem::path script = PlotScript();
-  if (!std::filesystem::exists(script)) {
-    return "plots skipped: the plot script " + script.string() + " is absent";
-  }
   const std::string python = FindPlotPython();
   if (python.empty()) {
     return "plots skipped: no Python with matplotlib found (install python3-matplotlib, or set "
            "DPEM_PYTHON)";
+  }
+  const std::filesystem::path script = PlotScript(python);
+  if (script.empty() || !std::filesystem::exists(script)) {
+    return "plots skipped: the plot module dpem/compare_plots.py was found neither beside the "
+           "binary (../" DPEM_PLOT_MODULE_BESIDE_BINARY
+           ") nor on the Python path (set "
+           "DPEM_PLOT_SCRIPT to it)";
   }
   const std::string command =
       Quote(python) + " " + Quote(script.string()) + " " + Quote(dir.string()) + " >/dev/null";

@@ -1,6 +1,7 @@
 """Plots of dpem results with matplotlib: SOC trajectories, engine operating points on the engine
 map, the cost-to-go as a heat map. Each function draws into `ax` (a new figure when None) and
-returns the axes."""
+returns the axes; compare_folder draws the figure files of a `dpem compare` folder, with the
+same module (dpem.compare_plots) that the command line runs."""
 
 import numpy as np
 
@@ -158,3 +159,12 @@ def signals(results, names, labels=None, axes=None):
     axes[-1].set_xlabel("time (s)")
     axes[0].legend()
     return axes
+
+
+def compare_folder(directory):
+    """The figures of a comparison's folder (`dpem compare --out DIR`):
+    soc.png/.svg and, with engine_map.csv, engine_points.png/.svg, written into `directory` as
+    the command line writes them. Returns the stems written; ValueError when no controller
+    completed."""
+    from . import compare_plots
+    return compare_plots.plot_folder(str(directory))

@@ -49,3 +49,25 @@ def test_cost_to_go_heat_map(results):
         dpem.plot.cost_to_go(plain)
     dpem.plot.signals(list(results), ["soc", "engine_torque"])
     plt.close("all")
+
+
+def test_compare_folder_draws_what_the_command_line_draws(tmp_path):
+    # The files of a small comparison, as `dpem compare` writes them; the same module
+    # (dpem.compare_plots) draws them for the command line.
+    (tmp_path / "summary.json").write_text(
+        '{"problem": "toy", "cycle": "tiny", "controllers": [{"name": "dp", "status": '
+        '"optimal"}, {"name": "lost", "status": "infeasible"}]}')
+    (tmp_path / "trajectory_dp.csv").write_text(
+        "time_s,cycle_speed_mps,soc,engine_speed,engine_torque,engine_on\n"
+        "0,0,0.5,0,0,0\n1,5,0.49,200,60,1\n2,8,0.48,250,80,1\n3,,0.5,,,\n")
+    rows = ["speed_rad_s,torque_Nm,efficiency,max_torque_Nm"]
+    for w in (100.0, 300.0, 500.0):
+        for t in (0.0, 50.0, 100.0):
+            rows.append(f"{w},{t},{0.3 * t / (t + 20.0) if t <= 90 else ''},90")
+    (tmp_path / "engine_map.csv").write_text("\n".join(rows) + "\n")
+    assert dpem.plot.compare_folder(tmp_path) == ["soc", "engine_points"]
+    for name in ("soc.png", "soc.svg", "engine_points.png", "engine_points.svg"):
+        assert (tmp_path / name).stat().st_size > 1000
+    (tmp_path / "summary.json").write_text('{"controllers": []}')
+    with pytest.raises(ValueError):
+        dpem.plot.compare_folder(tmp_path)

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -327,6 +328,18 @@ TEST_F(Cli, ControllersPrintsAConfigThatCompareReadsBack) {
   EXPECT_EQ(nlohmann::json::parse(in)["controllers"][0]["details"]["proportional_gain"], 60.0);
 }
 
+// The plot module the binary runs lies beside it (BUILD/share/dpem, as PREFIX/share/dpem when
+// installed), a copy of the Python package's, not a source path compiled into the binary.
+TEST_F(Cli, ThePlotModuleLiesBesideTheBinary) {
+  const fs::path beside =
+      fs::path(DPEM_BINARY).parent_path().parent_path() / "share" / "dpem" / "compare_plots.py";
+  ASSERT_TRUE(fs::is_regular_file(beside)) << beside;
+  std::ifstream a(beside), b(std::string(DPEM_SOURCE_DIR) + "/python/dpem/compare_plots.py");
+  const std::string copy((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string source((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(copy, source);
+}
+
 TEST_F(Cli, ThePlotScriptDrawsASmallComparison) {
   const std::string python = PlotPython();
   if (python.empty()) GTEST_SKIP() << "no Python with matplotlib: the plot script is not tested";
@@ -348,7 +361,7 @@ TEST_F(Cli, ThePlotScriptDrawsASmallComparison) {
   }
   Write("engine_map.csv", map);
   const std::string command = python + " " + std::string(DPEM_SOURCE_DIR) +
-                              "/scripts/plot_compare.py " + dir_.string() + " 2>&1";
+                              "/python/dpem/compare_plots.py " + dir_.string() + " 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0);
   for (const char* plot : {"soc.png", "soc.svg", "engine_points.png", "engine_points.svg"}) {
     ASSERT_TRUE(fs::exists(dir_ / plot)) << plot;

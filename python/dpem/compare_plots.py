@@ -5,7 +5,12 @@
   engine_points.png / engine_points.svg each controller's engine operating points over the
                                         engine's efficiency map (needs engine_map.csv)
 
-Usage: plot_compare.py DIR   (DIR holds summary.json and trajectory_<name>.csv per controller)
+The one module that draws a comparison's figures: `dpem compare` runs this file as a script
+(python3 .../dpem/compare_plots.py DIR, found beside its binary or through the Python path), and
+Python calls it as dpem.plot.compare_folder(DIR). It imports nothing of dpem (not the compiled
+extension), so the command line can run it with any Python that has matplotlib.
+
+Usage: compare_plots.py DIR   (DIR holds summary.json and trajectory_<name>.csv per controller)
 Needs matplotlib and numpy (Debian: python3-matplotlib). Every file is written to a temporary
 name and renamed, so a failed run leaves no half-written plot. Prints what it wrote on stdout
 and what it skipped on stderr.
@@ -16,11 +21,15 @@ import math
 import os
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
+if __name__ == "__main__":
+    # Run as the command line's script: no display, files only. Imported (dpem.plot), the
+    # user's backend stays as it is.
+    import matplotlib
+
+    matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 
 def read_csv(path):
@@ -75,7 +84,7 @@ def plot_engine_points(directory, runs, map_path):
     if not names:
         print("engine_points skipped: no trajectory records engine speed and torque",
               file=sys.stderr)
-        return
+        return False
     cols = min(3, len(names))
     rows = (len(names) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols + 1.0, 3.4 * rows), squeeze=False,
@@ -103,13 +112,12 @@ def plot_engine_points(directory, runs, map_path):
         ax.set_ylabel("engine torque (N m)")
     fig.colorbar(contour, ax=axes, shrink=0.9, label="brake efficiency (-)")
     save(fig, directory, "engine_points")
+    return True
 
 
-def main(argv):
-    if len(argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    directory = argv[1]
+def plot_folder(directory):
+    """Draws the figures of the comparison in `directory`; returns the stems written ("soc",
+    "engine_points"). Raises ValueError when no controller run completed."""
     with open(os.path.join(directory, "summary.json")) as f:
         summary = json.load(f)
     runs = {}
@@ -118,15 +126,29 @@ def main(argv):
         if c.get("status") == "optimal" and os.path.exists(path):
             runs[c["name"]] = read_csv(path)
     if not runs:
-        print("no completed controller runs to plot", file=sys.stderr)
-        return 1
+        raise ValueError("no completed controller runs to plot")
+    written = []
     plot_soc(directory, runs, summary)
+    written.append("soc")
     map_path = os.path.join(directory, "engine_map.csv")
     if os.path.exists(map_path):
-        plot_engine_points(directory, runs, map_path)
+        if plot_engine_points(directory, runs, map_path):
+            written.append("engine_points")
     else:
         print("engine_points skipped: no engine_map.csv (a problem without an engine)",
               file=sys.stderr)
+    return written
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    try:
+        plot_folder(argv[1])
+    except ValueError as e:
+        print(e, file=sys.stderr)
+        return 1
     return 0
 
 
