@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "dpem/dp/openmp_wait.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
+#include "dpem/startup/openmp_wait.hpp"
 #include "dpem/version.hpp"
 #include "interrupt.hpp"
 #include "memory_budget.hpp"
@@ -144,9 +144,11 @@ constexpr const char* kFooter = R"(Exit codes:
   3  infeasible, or the final state constraint violated, or a controller stopped
 
 Environment:
-  DPEM_DATA_DIR     the reference data directory (driving cycles, component maps)
+  DPEM_DATA_DIR     the reference data directory (driving cycles, component maps; default:
+                    beside the binary, else the folder the build was configured with)
   DPEM_PYTHON       the Python that draws the plots of compare (needs matplotlib)
-  DPEM_PLOT_SCRIPT  the plot script of compare (default: the installed or source copy)
+  DPEM_PLOT_SCRIPT  the plot module of compare (default: ../share/dpem/compare_plots.py
+                    beside the binary, else the dpem package on the Python path)
   OMP_NUM_THREADS, OMP_WAIT_POLICY   OpenMP threads; passive keeps idle threads from spinning)";
 
 // "A subcommand is required" would not name the word: an unknown first word is told as such.
@@ -165,7 +167,7 @@ bool UnknownCommand(int argc, char** argv, const CLI::App& app) {
 
 int main(int argc, char** argv) {
   using namespace dpem::cli;
-  dpem::dp::PreferShortOpenMpSpinning(argv);
+  dpem::startup::PreferShortOpenMpSpinning(argv);
   CLI::App app{
       "dpem: optimal energy management of vehicle propulsion systems by dynamic "
       "programming (Guzzella & Sciarretta, Vehicle Propulsion Systems)"};
