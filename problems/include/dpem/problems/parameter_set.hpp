@@ -94,9 +94,9 @@ class ParameterSet {
     void* target;
     double min = 0, max = 0;
     int min_count = 0, max_count = 0;
-    std::vector<std::string> allowed;
-    std::string unit, doc;
-    std::function<void(const std::vector<double>&)> alias;  // kListAlias: what the value sets
+    std::vector<std::string> allowed = {};
+    std::string unit = {}, doc = {};
+    std::function<void(const std::vector<double>&)> alias = nullptr;  // kListAlias: what it sets
   };
   struct SectionDoc {
     std::string table, doc;
