@@ -74,6 +74,13 @@ int64_t PointsPerStage(const Problem& problem, const Options& options) {
   return problem.grid.num_nodes() + (fixed_lines ? 2 : 0);
 }
 
+// Nodes per chunk of a stage on the discrete-shift path (NdShift), whose nodes need no per-pair
+// arrays: a few thousand pairs (microseconds), so that the threads finish a stage within a chunk
+// of each other; Options::block_pairs, where smaller, lets the tests cut a stage into many.
+int64_t NdShiftChunk(const Options& options, int64_t nu) {
+  return std::max<int64_t>(1, std::min<int64_t>(options.block_pairs, 2048) / nu);
+}
+
 int64_t StatesPerBlock(const Problem& problem, const Options& options) {
   const int64_t nu = problem.inputs.num_combinations();
   return std::clamp<int64_t>(options.block_pairs / nu, 1, PointsPerStage(problem, options));
@@ -187,83 +194,118 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
                              shift_increment.data(), shift_cost.data(), shift_feasible.data());
     const double* next_table = tables.table(k + 1);
     const double* next_level = tables.level(k + 1);
-    const bool nd_shifted = nd_shift.Prepare(model, stage, inputs, next_table, next_level);
+    const bool nd_shifted = nd_shift.Ask(model, stage, inputs);
     int64_t feasible_points = 0, input_points = 0;
 
+    if (nd_shifted) {
+      // The stage's preparation and its nodes in one parallel region: the threads share the
+      // settling of the label combinations and the interleaving of the tables (done by one
+      // thread, these left the others waiting and a stage's start to a thread's wake-up), then
+      // take the nodes in chunks small enough that the threads end the stage together.
+      const int64_t nodes = problem.grid.num_nodes();  // the stage's points
+      const int64_t chunk = NdShiftChunk(options, nu);
+      const int64_t num_chunks = (nodes + chunk - 1) / chunk;
+      const int64_t parts = nd_shift.num_parts();
+#pragma omp parallel num_threads(threads) reduction(+ : feasible_points, input_points)
+      {
+        Workspace& ws = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 1)
+        for (int64_t part = 0; part < parts; ++part) {
+          nd_shift.SettlePart(part, next_table, next_level);
+        }
+        // (the loop's barrier: every node reads all of its combination's inputs and any cell)
+#pragma omp for schedule(dynamic, 1)
+        for (int64_t c = 0; c < num_chunks; ++c) {
+          if (abort) continue;
+          try {
+            ws.minimizer.SetStage(k + 1, next_table, next_level, nullptr);
+            const int64_t end = std::min(nodes, (c + 1) * chunk);
+            for (int64_t node = c * chunk; node < end; ++node) {
+              const NodeResult r =
+                  ws.minimizer.MinimizeNdShift(nd_shift, node, nd_shift.ContinuousValue(node));
+              const double* x = nd_shift.NodeValues(node);
+              const int flags =
+                  tables.Commit(k, node, tables.ApplyRules(k, node, x, r, ws.minimizer.level()));
+              feasible_points += (flags & StageTables::kFeasible) ? 1 : 0;
+              input_points += (flags & StageTables::kHasInput) ? 1 : 0;
+            }
+          } catch (...) {
+            std::lock_guard<std::mutex> lock(error_mutex);
+            if (!error) error = std::current_exception();
+            abort = true;
+          }
+        }
+      }
+      pairs += nodes * nu;
+    } else {
+      // The other paths: blocks of states, each evaluated and minimized by one thread.
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : feasible_points, input_points, pairs)
-    for (int64_t b = 0; b < num_blocks; ++b) {
-      if (abort) continue;
-      Workspace& ws = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
-      try {
-        ws.minimizer.SetStage(k + 1, next_table, next_level, use_line ? &next_line : nullptr);
-        const int64_t first = b * states_per_block;
-        const int64_t count = std::min(states_per_block, points - first);
-        const int64_t size = count * nu;
-        auto commit_at = [&](int64_t point, const double* x, const NodeResult& r) {
-          const NodeResult ruled = tables.ApplyRules(k, point, x, r, ws.minimizer.level());
-          const int flags = tables.Commit(k, point, ruled);
-          feasible_points += (flags & StageTables::kFeasible) ? 1 : 0;
-          input_points += (flags & StageTables::kHasInput) ? 1 : 0;
-        };
-        auto commit = [&](int64_t point, const NodeResult& r) {
-          commit_at(point, ws.node_values.data(), r);
-        };
-        if (shift && ws.minimizer.fast_path()) {
+      for (int64_t b = 0; b < num_blocks; ++b) {
+        if (abort) continue;
+        Workspace& ws = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
+        try {
+          ws.minimizer.SetStage(k + 1, next_table, next_level, use_line ? &next_line : nullptr);
+          const int64_t first = b * states_per_block;
+          const int64_t count = std::min(states_per_block, points - first);
+          const int64_t size = count * nu;
+          auto commit_at = [&](int64_t point, const double* x, const NodeResult& r) {
+            const NodeResult ruled = tables.ApplyRules(k, point, x, r, ws.minimizer.level());
+            const int flags = tables.Commit(k, point, ruled);
+            feasible_points += (flags & StageTables::kFeasible) ? 1 : 0;
+            input_points += (flags & StageTables::kHasInput) ? 1 : 0;
+          };
+          auto commit = [&](int64_t point, const NodeResult& r) {
+            commit_at(point, ws.node_values.data(), r);
+          };
+          if (shift && ws.minimizer.fast_path()) {
+            for (int64_t s = 0; s < count; ++s) {
+              stage_points.Values(k, first + s, ws.node_values.data());
+              commit(first + s,
+                     ws.minimizer.MinimizeShift(ws.node_values[0], shift_increment.data(),
+                                                shift_cost.data(), shift_feasible.data(), nu));
+            }
+            pairs += size;
+            continue;
+          }
           for (int64_t s = 0; s < count; ++s) {
             stage_points.Values(k, first + s, ws.node_values.data());
-            commit(first + s,
-                   ws.minimizer.MinimizeShift(ws.node_values[0], shift_increment.data(),
-                                              shift_cost.data(), shift_feasible.data(), nu));
-          }
-          pairs += size;
-          continue;
-        }
-        if (nd_shifted) {  // the stage's points are the grid's nodes
-          for (int64_t node = first; node < first + count; ++node) {
-            commit_at(node, nd_shift.NodeValues(node),
-                      ws.minimizer.MinimizeNdShift(nd_shift, node, nd_shift.ContinuousValue(node)));
-          }
-          pairs += size;
-          continue;
-        }
-        for (int64_t s = 0; s < count; ++s) {
-          stage_points.Values(k, first + s, ws.node_values.data());
-          for (int i = 0; i < dims; ++i) {
-            std::fill_n(ws.x[static_cast<std::size_t>(i)].data() + s * nu, nu,
-                        ws.node_values[static_cast<std::size_t>(i)]);
-          }
-        }
-        std::fill_n(ws.feasible.data(), size, uint8_t{1});
-        PairSet set = inputs.Pairs(size, count);
-        if (!ws.prepared.empty()) {
-          for (int i = 0; i < dims; ++i) {
-            for (int64_t s = 0; s < count; ++s) {
-              ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] =
-                  ws.x[static_cast<std::size_t>(i)][static_cast<std::size_t>(s * nu)];
+            for (int i = 0; i < dims; ++i) {
+              std::fill_n(ws.x[static_cast<std::size_t>(i)].data() + s * nu, nu,
+                          ws.node_values[static_cast<std::size_t>(i)]);
             }
           }
-          model.PrepareNodes(stage, StateSet{count, ws.block_state_ptrs.data()},
-                             ws.prepared.data());
-          set.node_values = ws.prepared.data();
-          set.node_values_stride = count;
-        }
-        set.x = ws.x_ptrs.data();
-        set.x_next = ws.x_next_ptrs.data();
-        set.cost = ws.cost.data();
-        set.feasible = ws.feasible.data();
-        model.Evaluate(stage, set);
-        pairs += size;
+          std::fill_n(ws.feasible.data(), size, uint8_t{1});
+          PairSet set = inputs.Pairs(size, count);
+          if (!ws.prepared.empty()) {
+            for (int i = 0; i < dims; ++i) {
+              for (int64_t s = 0; s < count; ++s) {
+                ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] =
+                    ws.x[static_cast<std::size_t>(i)][static_cast<std::size_t>(s * nu)];
+              }
+            }
+            model.PrepareNodes(stage, StateSet{count, ws.block_state_ptrs.data()},
+                               ws.prepared.data());
+            set.node_values = ws.prepared.data();
+            set.node_values_stride = count;
+          }
+          set.x = ws.x_ptrs.data();
+          set.x_next = ws.x_next_ptrs.data();
+          set.cost = ws.cost.data();
+          set.feasible = ws.feasible.data();
+          model.Evaluate(stage, set);
+          pairs += size;
 
-        for (int64_t s = 0; s < count; ++s) {
-          const int64_t point = first + s;
-          stage_points.Values(k, point, ws.node_values.data());
-          commit(point, ws.minimizer.Minimize(ws.x_next_ptrs.data(), ws.cost.data(),
-                                              ws.feasible.data(), s * nu, nu));
+          for (int64_t s = 0; s < count; ++s) {
+            const int64_t point = first + s;
+            stage_points.Values(k, point, ws.node_values.data());
+            commit(point, ws.minimizer.Minimize(ws.x_next_ptrs.data(), ws.cost.data(),
+                                                ws.feasible.data(), s * nu, nu));
+          }
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          abort = true;
         }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        abort = true;
       }
     }
     if (error) break;

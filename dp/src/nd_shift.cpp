@@ -49,8 +49,8 @@ int64_t NdShift::Bytes(const Problem& problem, const Options& options) {
   const int64_t nu = problem.inputs.num_combinations();
   const int64_t per_input = Combinations(problem.grid) * Padded(nu) * (4 * 8 + 4);
   const int64_t cells = nodes * (options.boundary == Boundary::kLevelSet ? 4 : 2) * 8;
-  return per_input + cells + nodes * (4 + 8 * problem.grid.dims()) +
-         nu * (problem.grid.dims() * 8 + 9);
+  const int64_t answers = Combinations(problem.grid) * nu * (problem.grid.dims() * 8 + 9);
+  return per_input + cells + nodes * (4 + 8 * problem.grid.dims()) + answers;
 }
 
 NdShift::NdShift(const Problem& problem, const Options& options) : problem_(problem) {
@@ -92,12 +92,18 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   cells_.assign(static_cast<std::size_t>(nodes * (level_set_ ? 4 : 2) + 8), 0.0);
   const auto address = reinterpret_cast<std::uintptr_t>(cells_.data());
   cells_begin_ = cells_.data() + ((64 - address % 64) % 64) / sizeof(double);
+  // Parts of the interleaving large enough that a part's start costs little against its work,
+  // small enough that the threads share it.
+  interleave_nodes_ = 512;
+  interleave_parts_ = (nodes + interleave_nodes_ - 1) / interleave_nodes_;
   labels_.assign(static_cast<std::size_t>(grid.dims()), std::nan(""));
-  const auto nu = static_cast<std::size_t>(nu_);
-  next_.assign(static_cast<std::size_t>(grid.dims()), std::vector<double>(nu));
-  for (auto& v : next_) next_ptrs_.push_back(v.data());
-  cost_.resize(nu);
-  feasible_.resize(nu);
+  const auto answers = static_cast<std::size_t>(combinations_ * nu_);
+  next_.assign(answers * static_cast<std::size_t>(grid.dims()), 0.0);
+  for (int64_t d = 0; d < combinations_ * grid.dims(); ++d) {
+    next_ptrs_.push_back(next_.data() + d * nu_);
+  }
+  cost_.resize(answers);
+  feasible_.resize(answers);
 
   const Axis& axis = grid.axis(continuous_);
   kernel_.lo = axis.lo();
@@ -110,8 +116,7 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   kernel_.infeasible = options.infeasible_cost;
 }
 
-bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& inputs,
-                      const double* table, const double* level) {
+bool NdShift::Ask(const Model& model, const Stage& stage, const InputTable& inputs) {
   const int k_next = stage.k + 1;
   if (!eligible_ || k_next >= problem_.num_stages) return false;
   const StateGrid& grid = problem_.grid;
@@ -128,34 +133,46 @@ bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& 
       labels_[static_cast<std::size_t>(i)] = grid.axis(i)[static_cast<int>(rest % size)];
       rest /= size;
     }
-    std::fill(feasible_.begin(), feasible_.end(), uint8_t{1});
+    const std::size_t offset = static_cast<std::size_t>(d * nu_);
+    uint8_t* feasible = feasible_.data() + offset;
+    std::fill_n(feasible, nu_, uint8_t{1});
     if (!model.StateShift(stage, inputs.combinations(), inputs.stage_values(), labels_.data(),
-                          next_ptrs_.data(), cost_.data(), feasible_.data())) {
+                          next_ptrs_.data() + d * grid.dims(), cost_.data() + offset, feasible)) {
       return false;
     }
-    Settle(d);
   }
   if (!level_set_) {
     kernel_.lower = problem_.LowerBound(k_next, continuous_) - tol;
     kernel_.upper = problem_.UpperBound(k_next, continuous_) + tol;
   }
-  InterleaveTables(table, level);
   return true;
+}
+
+void NdShift::SettlePart(int64_t part, const double* table, const double* level) {
+  if (part < combinations_) {
+    Settle(part);
+    return;
+  }
+  const int64_t begin = (part - combinations_) * interleave_nodes_;
+  InterleaveTables(table, level, begin,
+                   std::min(begin + interleave_nodes_, problem_.grid.num_nodes()));
 }
 
 void NdShift::Settle(int64_t d) {
   const StateGrid& grid = problem_.grid;
   const std::size_t offset = static_cast<std::size_t>(d * padded_);
+  const std::size_t answers = static_cast<std::size_t>(d * nu_);
+  const double* const* next = next_ptrs_.data() + d * grid.dims();
   for (int64_t c = 0; c < nu_; ++c) {
     const auto u = static_cast<std::size_t>(c);
     // NdKernelValues' rules for the discrete states, in state order.
-    bool rejected = !UsablePair(feasible_[u], cost_[u]);
+    bool rejected = !UsablePair(feasible_[answers + u], cost_[answers + u]);
     double outside = -kInf;
     int64_t base = 0;
     for (std::size_t j = 0; j < discrete_.size(); ++j) {
       const int i = discrete_[j];
       const Axis& axis = grid.axis(i);
-      double y = next_[static_cast<std::size_t>(i)][u];
+      double y = next[i][u];
       if (level_set_) {
         outside = std::max(outside, OffGrid(y, axis.lo(), axis.hi(), discrete_scale_[j]));
         y = std::clamp(y, axis.lo(), axis.hi());
@@ -166,28 +183,29 @@ void NdShift::Settle(int64_t d) {
       rejected = rejected || node < 0;
       base += std::max(node, 0) * grid.stride(i);
     }
-    increment_[offset + u] = next_[static_cast<std::size_t>(continuous_)][u];
-    cost_d_[offset + u] = cost_[u];
+    increment_[offset + u] = next[continuous_][u];
+    cost_d_[offset + u] = cost_[answers + u];
     usable_[offset + u] = rejected ? 0 : -1;
     base_[offset + u] = static_cast<int32_t>(base);
     outside_[offset + u] = outside;
   }
 }
 
-void NdShift::InterleaveTables(const double* table, const double* level) {
-  const int64_t nodes = problem_.grid.num_nodes();
+void NdShift::InterleaveTables(const double* table, const double* level, int64_t begin,
+                               int64_t end) {
   const int64_t stride = kernel_.stride;
   // Only nodes that start a cell along the continuous axis are read.
+  end = std::min(end, problem_.grid.num_nodes() - stride);
   double* out = cells_begin_;
   if (level_set_) {
-    for (int64_t b = 0; b + stride < nodes; ++b) {
+    for (int64_t b = begin; b < end; ++b) {
       out[4 * b] = table[b];
       out[4 * b + 1] = table[b + stride];
       out[4 * b + 2] = level[b];
       out[4 * b + 3] = level[b + stride];
     }
   } else {
-    for (int64_t b = 0; b + stride < nodes; ++b) {
+    for (int64_t b = begin; b < end; ++b) {
       out[2 * b] = table[b];
       out[2 * b + 1] = table[b + stride];
     }

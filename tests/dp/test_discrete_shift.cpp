@@ -154,3 +154,29 @@ TEST(DiscreteShift, TheModelIsNotEvaluatedWhereItOffersItsShifts) {
   for (int k = 0; k + 1 < kStages; ++k) offered += k % 3 != 0 ? 1 : 0;
   EXPECT_EQ(all - some, int64_t{offered} * 21 * 3 * 2 * 9 * 3);
 }
+
+TEST(DiscreteShift, ThreadsSharingTheStagePreparationGiveTheSameBytes) {
+  // The threads of a stage share its preparation (the settling of the 6 label combinations and
+  // the interleaving of the tables) and then its nodes in chunks of 3 (block_pairs / 27 inputs):
+  // 1, 2 and 3 threads, more threads than parts or than cores, give the general code's bytes.
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    const dp::Problem p = ModeShift(true, true);
+    dp::Options o;
+    o.boundary = boundary;
+    o.store_cost_to_go = true;
+    o.fast_paths = false;
+    o.num_threads = 1;
+    const dp::Solution general = dp::Solve(p, o);
+    SCOPED_TRACE(dp::ToString(boundary));
+    EXPECT_TRUE(general.ok());
+    for (int threads : {1, 2, 3, 7}) {
+      SCOPED_TRACE(threads);
+      dp::Options fast = o;
+      fast.fast_paths = true;
+      fast.num_threads = threads;
+      fast.min_pairs_per_thread = 0;
+      fast.block_pairs = 100;
+      dp::testing::ExpectBitwise(general, dp::Solve(p, fast));
+    }
+  }
+}

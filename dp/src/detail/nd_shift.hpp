@@ -1,10 +1,11 @@
 // The fast path for shift models with discrete states (Model::StateShift): one continuous state
 // on a uniform axis beside discrete ones (the parallel HEV's SOC with the engine flag and the
 // previous gear). Once per stage, from one thread, it asks the model for the shifts of every
-// combination of the discrete states' labels, settles per input what depends on the labels alone
-// (the model's feasibility and cost, the discrete next labels' nodes, limits and level-set
-// distance), and interleaves the next stage's tables by cell; the nodes then go through
-// nd_shift_kernel.hpp with no Evaluate and no per-pair arrays.
+// combination of the discrete states' labels (Ask); then the stage's threads share the rest of
+// the preparation (SettlePart): per combination, settling per input what depends on the labels
+// alone (the model's feasibility and cost, the discrete next labels' nodes, limits and level-set
+// distance), and per range of nodes, interleaving the next stage's tables by cell. The nodes then
+// go through nd_shift_kernel.hpp with no Evaluate and no per-pair arrays.
 #pragma once
 
 #include <cstdint>
@@ -25,11 +26,27 @@ class NdShift {
   // What the path allocates for `problem` under `options` (0 where it does not apply).
   static int64_t Bytes(const Problem& problem, const Options& options);
 
-  // Prepares stage `stage` (next stage stage.k + 1 with cost-to-go `table` and, for the level
-  // set, V = `level`). Returns whether the path applies to this stage: the problem suits it and
-  // the model offers its shifts for every combination of labels.
+  // The first part of preparing stage `stage`, from one thread: the model's shifts for every
+  // combination of labels (Model::StateShift is called from one thread) and the next stage's
+  // limits. Returns whether the path applies to this stage: the problem suits it and the model
+  // offers its shifts for every combination of labels.
+  bool Ask(const Model& model, const Stage& stage, const InputTable& inputs);
+
+  // The rest of the preparation after Ask, in num_parts() independent parts that threads may
+  // share (each part writes its own entries): part p < the number of label combinations settles
+  // that combination, the others interleave a range of nodes of the next stage's cost-to-go
+  // `table` and, for the level set, V = `level`. Every part must be done before a node is
+  // minimized: a node reads all its combination's inputs and any cell.
+  int64_t num_parts() const { return combinations_ + interleave_parts_; }
+  void SettlePart(int64_t part, const double* table, const double* level);
+
+  // Ask and every part, from one thread.
   bool Prepare(const Model& model, const Stage& stage, const InputTable& inputs,
-               const double* table, const double* level);
+               const double* table, const double* level) {
+    if (!Ask(model, stage, inputs)) return false;
+    for (int64_t p = 0; p < num_parts(); ++p) SettlePart(p, table, level);
+    return true;
+  }
 
   // The minimum over the inputs at grid node `node`, whose continuous state has value x; the
   // plain rule's or the level set's (level_set()).
@@ -51,10 +68,11 @@ class NdShift {
 
  private:
   NdShiftInputs InputsOf(int64_t node) const;
-  // The per-input values of label combination d from the model's answers in next_, cost_ and
-  // feasible_, with the discrete states' limits of the stage being prepared.
+  // The per-input values of label combination d from the model's answers for it, with the
+  // discrete states' limits of the stage being prepared.
   void Settle(int64_t d);
-  void InterleaveTables(const double* table, const double* level);
+  // Interleaves the cells of nodes [begin, end).
+  void InterleaveTables(const double* table, const double* level, int64_t begin, int64_t end);
 
   const Problem& problem_;
   bool eligible_ = false;
@@ -75,10 +93,12 @@ class NdShift {
   std::vector<double> increment_, cost_d_, outside_;
   std::vector<int64_t> usable_;
   std::vector<int32_t> base_;
-  // The model's answers for one combination.
+  int64_t interleave_parts_ = 0, interleave_nodes_ = 0;  // parts of InterleaveTables, their size
+  // The model's answers, per combination d: next state i of input c at next_[(d * dims + i) * nu
+  // + c], cost and feasibility at d * nu + c; kept from Ask to SettlePart.
   std::vector<double> labels_;
-  std::vector<std::vector<double>> next_;
-  std::vector<double*> next_ptrs_;
+  std::vector<double> next_;
+  std::vector<double*> next_ptrs_;  // [d * dims + i]
   std::vector<double> cost_;
   std::vector<uint8_t> feasible_;
 };
