@@ -28,6 +28,12 @@ bool Suits(const Problem& problem, const Options& options, int* continuous) {
   if (found < 0) return false;
   const Axis& axis = grid.axis(found);
   if (!axis.is_uniform() || axis.size() < 2) return false;
+  // The level set's kernel locates next states clamped to the axis without testing that they
+  // lie on it: its last node must.
+  if (options.boundary == Boundary::kLevelSet && !((axis.hi() - axis.lo()) * axis.inverse_step() <=
+                                                   (axis.size() - 1) + Axis::kEdgeTolerance)) {
+    return false;
+  }
   *continuous = found;
   return true;
 }
@@ -84,7 +90,11 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   // Sized once per solve; the padding stays unusable.
   const auto entries = static_cast<std::size_t>(combinations_ * padded_);
   increment_.assign(entries, 0.0);
-  cost_d_.assign(entries, 0.0);
+  // The level set's padding: NaN costs and zero increments, as its unusable pairs (Settle).
+  cost_d_.assign(entries, level_set_ ? std::nan("") : 0.0);
+  least_increment_.assign(static_cast<std::size_t>(combinations_), 0.0);
+  most_increment_.assign(static_cast<std::size_t>(combinations_), 0.0);
+  interior_.assign(static_cast<std::size_t>(combinations_), 0);
   outside_.assign(entries, -kInf);
   usable_.assign(entries, 0);
   base_.assign(entries, 0);
@@ -163,6 +173,8 @@ void NdShift::Settle(int64_t d) {
   const std::size_t offset = static_cast<std::size_t>(d * padded_);
   const std::size_t answers = static_cast<std::size_t>(d * nu_);
   const double* const* next = next_ptrs_.data() + d * grid.dims();
+  double least = kInf, most = -kInf;
+  bool interior = true;
   for (int64_t c = 0; c < nu_; ++c) {
     const auto u = static_cast<std::size_t>(c);
     // NdKernelValues' rules for the discrete states, in state order.
@@ -183,12 +195,30 @@ void NdShift::Settle(int64_t d) {
       rejected = rejected || node < 0;
       base += std::max(node, 0) * grid.stride(i);
     }
-    increment_[offset + u] = next[continuous_][u];
-    cost_d_[offset + u] = cost_[answers + u];
+    double increment = next[continuous_][u];
+    double cost = cost_[answers + u];
+    if (level_set_) {
+      // The level set's kernel reads no mask: an unusable pair's NaN cost keeps it out, and its
+      // zero increment (any number would do) keeps its next state on the axis.
+      rejected = rejected || std::isnan(increment);
+      if (rejected) {
+        increment = 0.0;
+        cost = std::nan("");
+      }
+      least = std::min(least, increment);
+      most = std::max(most, increment);
+      interior = interior && (rejected || outside <= 0.0);  // a rejected pair is never taken
+    }
+    increment_[offset + u] = increment;
+    cost_d_[offset + u] = cost;
     usable_[offset + u] = rejected ? 0 : -1;
     base_[offset + u] = static_cast<int32_t>(base);
     outside_[offset + u] = outside;
   }
+  // The padding: increment 0, outside -inf.
+  least_increment_[static_cast<std::size_t>(d)] = nu_ < padded_ ? std::min(least, 0.0) : least;
+  most_increment_[static_cast<std::size_t>(d)] = nu_ < padded_ ? std::max(most, 0.0) : most;
+  interior_[static_cast<std::size_t>(d)] = interior ? 1 : 0;
 }
 
 void NdShift::InterleaveTables(const double* table, const double* level, int64_t begin,
@@ -223,6 +253,10 @@ NdShiftInputs NdShift::InputsOf(int64_t node) const {
   in.outside = outside_.data() + offset;
   in.count = nu_;
   in.padded = padded_;
+  const auto d = static_cast<std::size_t>(combination_of_node_[static_cast<std::size_t>(node)]);
+  in.least_increment = least_increment_[d];
+  in.most_increment = most_increment_[d];
+  in.interior = interior_[d] != 0;
   return in;
 }
 

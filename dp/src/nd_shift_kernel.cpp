@@ -13,34 +13,18 @@ namespace {
 
 using namespace simd;  // NOLINT: the kernel's vocabulary
 
-// Four pairs j .. j + 3 as NdKernelValues gives them: the plain rule's values; with the level set
-// the value and V, and `take` where NodeMinimizer lets the pair into LevelMinimum (a usable pair
-// with V < inf and a value below the infeasible cost: elsewhere value and V are not used).
-struct Lanes {
-  Vec value, level;
-  Mask take;
-};
-
-template <bool kLevel, bool kNearest>
-DPEM_LANES_INLINE Lanes PairLanes(const NdShiftKernelStage& st, const Vec origin,
-                                  const NdShiftInputs& in, int64_t j) {
+// Four pairs j .. j + 3 as NdKernelValues gives them: the plain rule's values.
+template <bool kNearest>
+DPEM_LANES_INLINE Vec PairLanes(const NdShiftKernelStage& st, const Vec origin,
+                                const NdShiftInputs& in, int64_t j) {
   const Vec zero = Splat(0.0), one = Splat(1.0), half = Splat(0.5);
   Vec increment, c;
   std::memcpy(&increment, in.increment + j, sizeof increment);
   std::memcpy(&c, in.cost + j, sizeof c);
   Mask ok;
   std::memcpy(&ok, in.usable + j, sizeof ok);
-  Vec x = origin + increment;  // the one addition of the model's Evaluate
-  Vec outside = zero;
-  if constexpr (kLevel) {
-    // std::max(discrete part, OffGrid) and std::clamp, as LevelArrival::At.
-    Vec discrete;
-    std::memcpy(&discrete, in.outside + j, sizeof discrete);
-    outside = Max(discrete, OffGrid(x, st.lo, st.hi, st.scale));
-    x = Clamp(x, st.lo, st.hi);
-  } else {
-    ok &= (x >= Splat(st.lower)) & (x <= Splat(st.upper));
-  }
+  const Vec x = origin + increment;  // the one addition of the model's Evaluate
+  ok &= (x >= Splat(st.lower)) & (x <= Splat(st.upper));
   const Located at = LocateUniform(x, st.lo, st.inverse_step, st.last);
   ok &= at.inside;
   const Vec t = at.t;
@@ -48,48 +32,27 @@ DPEM_LANES_INLINE Lanes PairLanes(const NdShiftKernelStage& st, const Vec origin
   Index base;
   std::memcpy(&base, in.base + j, sizeof base);
   const Index node = base + i * st.stride;
-  // Each lane's cell is one load from the interleaved tables; unpacks put the values in order.
-  Vec j0, j1, v0 = zero, v1 = zero;
-  if constexpr (kLevel) {
-    const Quads q = LoadQuads(st.cells, node);  // J[b], J[b + stride], V[b], V[b + stride]
-    j0 = q.c0;
-    j1 = q.c1;
-    v0 = q.c2;
-    v1 = q.c3;
-  } else {
-    Vec2 q0, q1, q2, q3;
-    std::memcpy(&q0, st.cells + 2 * int64_t{node[0]}, sizeof q0);
-    std::memcpy(&q1, st.cells + 2 * int64_t{node[1]}, sizeof q1);
-    std::memcpy(&q2, st.cells + 2 * int64_t{node[2]}, sizeof q2);
-    std::memcpy(&q3, st.cells + 2 * int64_t{node[3]}, sizeof q3);
-    const Vec a = __builtin_shufflevector(q0, q2, 0, 1, 2, 3);
-    const Vec b = __builtin_shufflevector(q1, q3, 0, 1, 2, 3);
-    j0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);
-    j1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);
-  }
-  Vec jv, vv = zero;
+  // Each lane's cell is one load from the interleaved table; unpacks put the values in order.
+  Vec2 q0, q1, q2, q3;
+  std::memcpy(&q0, st.cells + 2 * int64_t{node[0]}, sizeof q0);
+  std::memcpy(&q1, st.cells + 2 * int64_t{node[1]}, sizeof q1);
+  std::memcpy(&q2, st.cells + 2 * int64_t{node[2]}, sizeof q2);
+  std::memcpy(&q3, st.cells + 2 * int64_t{node[3]}, sizeof q3);
+  const Vec a = __builtin_shufflevector(q0, q2, 0, 1, 2, 3);
+  const Vec b = __builtin_shufflevector(q1, q3, 0, 1, 2, 3);
+  const Vec j0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);
+  const Vec j1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);
+  Vec jv;
   if constexpr (kNearest) {
-    const Mask up = t > half;
-    jv = up ? j1 : j0;
-    if constexpr (kLevel) vv = up ? v1 : v0;
+    jv = t > half ? j1 : j0;
   } else {
     // CornerSum<1>: 0 + the corners of positive weight, in corner order.
     const Vec w0 = one - t;
     const Mask left = w0 > zero, right = t > zero;
     jv = (zero + (left ? w0 * j0 : zero)) + (right ? t * j1 : zero);
-    if constexpr (kLevel) vv = (zero + (left ? w0 * v0 : zero)) + (right ? t * v1 : zero);
   }
   const Vec infeasible = Splat(st.infeasible);
-  Lanes r;
-  if constexpr (kLevel) {
-    // PairTotal is c + jv where it lies below the infeasible cost, the only pairs taken.
-    r.value = c + jv;
-    r.level = WithOffGrid(vv, outside);
-    r.take = ok & (r.level < Splat(kInf)) & (jv < infeasible) & (r.value < infeasible);
-  } else {
-    r.value = ok ? (jv >= infeasible ? infeasible : c + jv) : infeasible;  // PairTotal
-  }
-  return r;
+  return ok ? (jv >= infeasible ? infeasible : c + jv) : infeasible;  // PairTotal
 }
 
 template <bool kNearest>
@@ -99,25 +62,136 @@ DPEM_LANES_INLINE PlainMinimum Plain(const NdShiftKernelStage& st, double x0,
   PlainLanes m;
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   for (int64_t j = 0; j < in.padded; j += 4) {
-    const Lanes r = PairLanes<false, kNearest>(st, origin, in, j);
-    m.Take(index < count ? r.value : Splat(kInf), index);  // the padding is not a pair
+    const Vec value = PairLanes<kNearest>(st, origin, in, j);
+    m.Take(index < count ? value : Splat(kInf), index);  // the padding is not a pair
     index += four;
   }
   return m.Result(st.infeasible);
 }
 
+// The level set's lanes take fewer steps than PairLanes<true> gives them, with the same results
+// (register pressure made the running minima spill there, and the level set cost 1.5x to 1.9x the
+// plain rule). Settle gives the level set's unusable pairs a NaN cost and a zero increment, so that
+// `value` = cost + J is NaN there and fails every comparison that lets a pair in (no mask to load
+// or combine), and every next state is a number: clamped to the axis it lies on the axis, which
+// Suits checked for the axis's last node, so LocateUniform's test of the axis is always true.
+// Interior (kInterior): every input of the node's combination keeps the continuous state on the
+// grid and the discrete next labels' OffGrid <= 0 (NdShiftInputs::interior_low and _high), so
+// that the clamp does nothing and WithOffGrid returns V: both are skipped.
+struct LevelConstants {
+  Vec origin, lo, hi, scale, inverse_step, infeasible;
+  Index last_cell, stride;
+};
+
+struct LevelLanesOut {
+  Vec value, level, jv;
+};
+
+template <bool kNearest, bool kInterior>
+DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
+                                               const LevelConstants& k, const NdShiftInputs& in,
+                                               int64_t j) {
+  const Vec zero = Splat(0.0), one = Splat(1.0), half = Splat(0.5);
+  constexpr double kTol = Axis::kEdgeTolerance;
+  Vec increment, c;
+  std::memcpy(&increment, in.increment + j, sizeof increment);
+  std::memcpy(&c, in.cost + j, sizeof c);
+  Vec x = k.origin + increment;
+  Vec outside = zero;
+  if constexpr (!kInterior) {
+    Vec discrete;
+    std::memcpy(&discrete, in.outside + j, sizeof discrete);
+    outside = Max(discrete, OffGrid(x, st.lo, st.hi, st.scale));
+    // std::clamp for numbers (a zero's sign aside, which the location below does not see).
+    x = x > k.lo ? x : k.lo;
+    x = x < k.hi ? x : k.hi;
+  }
+  // LocateUniform for x on the axis: s in [0, last].
+  const Vec s = (x - k.lo) * k.inverse_step;
+  Index i = __builtin_convertvector(s, Index);
+  i = i > k.last_cell ? k.last_cell : i;
+  const Vec f = s - __builtin_convertvector(i, Vec);
+  const Vec t0 = f < Splat(kTol) ? zero : f;
+  const Vec t = f > Splat(1.0 - kTol) ? one : t0;
+  Index base;
+  std::memcpy(&base, in.base + j, sizeof base);
+  const Quads q = LoadQuads(st.cells, base + i * k.stride);
+  LevelLanesOut r;
+  Vec vv;
+  if constexpr (kNearest) {
+    const Mask up = t > half;
+    r.jv = up ? q.c1 : q.c0;
+    vv = up ? q.c3 : q.c2;
+  } else {
+    const Vec w0 = one - t;
+    const Mask left = w0 > zero, right = t > zero;
+    r.jv = (zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero);
+    vv = (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero);
+  }
+  r.value = c + r.jv;
+  r.level = kInterior ? vv : WithOffGrid(vv, outside);
+  return r;
+}
+
+// LevelMinimum over the node's pairs. NodeMinimizer lets a pair in where it is usable, V < inf and
+// both J and the value lie below the infeasible cost. Here: J < infeasible (`in`), and, for the
+// least V, value < infeasible; V < least implies V < inf, and for the best value, V <= 0 does and
+// value < best (<= infeasible) implies value < infeasible. The least V's value is found again
+// only where it is used (no pair with V <= 0), from the same lanes.
+template <bool kNearest, bool kInterior>
+DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const LevelConstants& k,
+                                         const NdShiftInputs& in) {
+  const Vec zero = Splat(0.0), four = Splat(4.0), inf = Splat(kInf);
+  Vec best = k.infeasible, best_index = Splat(-1.0);
+  Vec least = inf, least_index = Splat(-1.0);
+  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
+  for (int64_t j = 0; j < in.padded; j += 4) {
+    const LevelLanesOut r = LevelPairLanes<kNearest, kInterior>(st, k, in, j);
+    const Mask in_j = r.jv < k.infeasible;
+    const Mask lower = in_j & (r.value < k.infeasible) & (r.level < least);
+    least = lower ? r.level : least;
+    least_index = lower ? index : least_index;
+    const Mask better = in_j & (r.level <= zero) & (r.value < best);
+    best = better ? r.value : best;
+    best_index = better ? index : best_index;
+    index += four;
+  }
+  LevelMinimum m(st.infeasible, kInf);
+  const Pick b = Least(best, best_index, best_index >= zero, best);
+  if (b.index >= 0) {
+    m.best = b.value;
+    m.best_p = b.index;
+  }
+  const Pick l = Least(least, least_index, least_index >= zero, least);
+  if (l.index >= 0) {
+    m.least_level = l.value;
+    m.least_p = l.index;
+    if (m.best_p < 0) {
+      const LevelLanesOut again = LevelPairLanes<kNearest, kInterior>(st, k, in, l.index & ~3);
+      m.least_level_value = again.value[l.index & 3];
+    }
+  }
+  return m;
+}
+
 template <bool kNearest>
 DPEM_LANES_INLINE LevelMinimum Level(const NdShiftKernelStage& st, double x0,
                                      const NdShiftInputs& in) {
-  const Vec origin = Splat(x0), four = Splat(4.0);
-  LevelLanes m(st.infeasible);
-  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
-  for (int64_t j = 0; j < in.padded; j += 4) {
-    const Lanes r = PairLanes<true, kNearest>(st, origin, in, j);
-    m.Take(r.take, r.level, r.value, index);
-    index += four;
-  }
-  return m.Result();
+  LevelConstants k;
+  k.origin = Splat(x0);
+  k.lo = Splat(st.lo);
+  k.hi = Splat(st.hi);
+  k.scale = Splat(st.scale);
+  k.inverse_step = Splat(st.inverse_step);
+  k.infeasible = Splat(st.infeasible);
+  k.last_cell = Index{1, 1, 1, 1} * (st.last - 1);
+  k.stride = Index{1, 1, 1, 1} * st.stride;
+  // Every next state on the grid (the sums are monotone in the increment) and no discrete one
+  // off it.
+  const bool interior =
+      x0 + in.least_increment >= st.lo && x0 + in.most_increment <= st.hi && in.interior;
+  if (interior) return LevelLoop<kNearest, true>(st, k, in);
+  return LevelLoop<kNearest, false>(st, k, in);
 }
 
 #define DPEM_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))

@@ -93,6 +93,9 @@ class NdShift {
   std::vector<double> increment_, cost_d_, outside_;
   std::vector<int64_t> usable_;
   std::vector<int32_t> base_;
+  // Per combination: NdShiftInputs' least and largest increment and whether it is interior.
+  std::vector<double> least_increment_, most_increment_;
+  std::vector<uint8_t> interior_;
   int64_t interleave_parts_ = 0, interleave_nodes_ = 0;  // parts of InterleaveTables, their size
   // The model's answers, per combination d: next state i of input c at next_[(d * dims + i) * nu
   // + c], cost and feasibility at d * nu + c; kept from Ask to SettlePart.

@@ -29,7 +29,9 @@ struct NdShiftKernelStage {
 // The per-input values of one combination of the discrete states' labels, padded with unusable
 // entries to a multiple of 4 (`padded`); `count` is the number of input combinations.
 struct NdShiftInputs {
-  const double* increment = nullptr;  // of the continuous state
+  // Of the continuous state. Level set: 0 where the pair is not usable.
+  const double* increment = nullptr;
+  // Level set: NaN where the pair is not usable (`usable` is not read).
   const double* cost = nullptr;
   // The model's feasibility and finite cost, the discrete next labels on their nodes and within
   // their limits (plain rule): whether the pair may be taken at all.
@@ -38,11 +40,17 @@ struct NdShiftInputs {
   const double* outside = nullptr;  // level set: the discrete states' largest OffGrid
   int64_t count = 0;
   int64_t padded = 0;
+  // Level set: the least and the largest increment over the padded entries, and whether every
+  // entry's `outside` is <= 0: where x + both lie on the continuous axis, no pair leaves the grid.
+  double least_increment = 0.0, most_increment = 0.0;
+  bool interior = false;
 };
 
 // The plain rule's minimum (PlainMinimum over pairs 0 .. count - 1) and the level-set rule's
 // (LevelMinimum), from continuous value x. `nearest` takes the nearest node instead of the
-// interpolation.
+// interpolation. The level set's least_level_value is set only where best_p < 0, the one case in
+// which it is used. The level set needs (hi - lo) * inverse_step <= last + Axis::kEdgeTolerance:
+// a next state clamped to the axis then lies on it.
 PlainMinimum NdShiftPlain(const NdShiftKernelStage& stage, double x, const NdShiftInputs& inputs,
                           bool nearest);
 LevelMinimum NdShiftLevel(const NdShiftKernelStage& stage, double x, const NdShiftInputs& inputs,
