@@ -43,28 +43,15 @@ DPEM_LANES_INLINE Group LoadTail(const double* x0, const double* x1, const doubl
   return Load(a, b, c, f);
 }
 
-struct Lanes {
-  Vec value, level;
-  Mask take;  // level set: the pairs NodeMinimizer lets into LevelMinimum
-};
-
-template <bool kLevel>
-DPEM_LANES_INLINE Lanes PairLanes(const BilinearKernelStage& st, Group g) {
+// Four pairs' values under the plain rule.
+DPEM_LANES_INLINE Vec PlainLanes4(const BilinearKernelStage& st, Group g) {
   const Vec zero = Splat(0.0), one = Splat(1.0);
   // UsablePair: flagged feasible (pair l's byte is byte l of the word) with a finite cost.
   const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
   Mask ok = ((Mask{0, 0, 0, 0} + static_cast<int64_t>(g.feasible)) & byte_of_lane) != 0;
   ok &= (g.cost - g.cost) == zero;
-  Vec outside = Splat(-kInf);
-  Vec x[2] = {g.x0, g.x1};
-  for (int i = 0; i < 2; ++i) {
-    if constexpr (kLevel) {
-      outside = Max(outside, OffGrid(x[i], st.lo[i], st.hi[i], st.scale[i]));
-      x[i] = Clamp(x[i], st.lo[i], st.hi[i]);
-    } else {
-      ok &= (x[i] >= Splat(st.lower[i])) & (x[i] <= Splat(st.upper[i]));
-    }
-  }
+  const Vec x[2] = {g.x0, g.x1};
+  for (int i = 0; i < 2; ++i) ok &= (x[i] >= Splat(st.lower[i])) & (x[i] <= Splat(st.upper[i]));
   const Located a = LocateUniform(x[0], st.lo[0], st.inverse_step[0], st.last[0]);
   const Located b = LocateUniform(x[1], st.lo[1], st.inverse_step[1], st.last[1]);
   ok &= a.inside & b.inside;
@@ -73,44 +60,160 @@ DPEM_LANES_INLINE Lanes PairLanes(const BilinearKernelStage& st, Group g) {
   // to 0 in corner order.
   const Vec u0 = one - a.t, u1 = one - b.t;
   const Vec w[4] = {u0 * u1, a.t * u1, u0 * b.t, a.t * b.t};
+  const Quads q = LoadQuads(st.j_cells, node);
+  const Vec corner[4] = {q.c0, q.c1, q.c2, q.c3};
+  Vec jv = zero;
+  for (int c = 0; c < 4; ++c) jv = jv + (w[c] > zero ? w[c] * corner[c] : zero);
+  const Vec infeasible = Splat(st.infeasible);
+  return ok ? (jv >= infeasible ? infeasible : g.cost + jv) : infeasible;  // PairTotal
+}
+
+// The level set's lanes, with fewer steps than NdKernelValues and LevelArrival take and the same
+// results where they are used. The model's next states are numbers on the lanes that count (a
+// NaN one is not usable), and clamped to the axes they lie on them (the minimizer's setup checks
+// each axis's last node), so LocateUniform's test of the axes goes; the clamp maps NaN to lo so
+// that every lane reads a cell of the table. Interior (kInterior): every next state of the node
+// lies on the grid (checked before the loop), so the clamp and WithOffGrid do nothing and go.
+struct LevelConstants {
+  Vec lo[2], hi[2], inverse_step[2], infeasible;
+  Index last_cell[2], stride;
+};
+
+struct LevelLanesOut {
+  Vec value, level, jv;
+  Mask ok;
+};
+
+template <bool kInterior>
+DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const LevelConstants& k,
+                                            Group g) {
+  const Vec zero = Splat(0.0), one = Splat(1.0);
+  constexpr double kTol = Axis::kEdgeTolerance;
+  const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
+  LevelLanesOut r;
+  r.ok = ((Mask{0, 0, 0, 0} + static_cast<int64_t>(g.feasible)) & byte_of_lane) != 0;
+  r.ok &= (g.cost - g.cost) == zero;
+  Vec x[2] = {g.x0, g.x1};
+  Vec outside = zero;
+  if constexpr (!kInterior) {
+    r.ok &= (x[0] == x[0]) & (x[1] == x[1]);
+    // max(max(-inf, OffGrid 0), OffGrid 1) for numbers, as LevelArrival::At.
+    outside = Max(OffGrid(x[0], st.lo[0], st.hi[0], st.scale[0]),
+                  OffGrid(x[1], st.lo[1], st.hi[1], st.scale[1]));
+    for (int i = 0; i < 2; ++i) {
+      // std::clamp for numbers (a zero's sign aside, which the location does not see); NaN -> lo.
+      x[i] = x[i] > k.lo[i] ? x[i] : k.lo[i];
+      x[i] = x[i] < k.hi[i] ? x[i] : k.hi[i];
+    }
+  }
+  // LocateUniform for x on the axis: s in [0, last].
+  Vec t[2];
+  Index cell[2];
+  for (int i = 0; i < 2; ++i) {
+    const Vec s = (x[i] - k.lo[i]) * k.inverse_step[i];
+    Index c = __builtin_convertvector(s, Index);
+    c = c > k.last_cell[i] ? k.last_cell[i] : c;
+    const Vec f = s - __builtin_convertvector(c, Vec);
+    const Vec t0 = f < Splat(kTol) ? zero : f;
+    t[i] = f > Splat(1.0 - kTol) ? one : t0;
+    cell[i] = c;
+  }
+  const Index node = cell[0] + cell[1] * k.stride;
+  const Vec u0 = one - t[0], u1 = one - t[1];
+  const Vec w[4] = {u0 * u1, t[0] * u1, u0 * t[1], t[0] * t[1]};
+  Mask positive[4];
+  for (int c = 0; c < 4; ++c) positive[c] = w[c] > zero;
   auto corner_sum = [&](const Quads& q) {
     const Vec corner[4] = {q.c0, q.c1, q.c2, q.c3};
     Vec sum = zero;
-    for (int c = 0; c < 4; ++c) sum = sum + (w[c] > zero ? w[c] * corner[c] : zero);
+    for (int c = 0; c < 4; ++c) sum = sum + (positive[c] ? w[c] * corner[c] : zero);
     return sum;
   };
-  const Vec jv = corner_sum(LoadQuads(st.j_cells, node));
-  const Vec infeasible = Splat(st.infeasible);
-  Lanes r;
-  if constexpr (kLevel) {
-    const Vec vv = corner_sum(LoadQuads(st.v_cells, node));
-    // PairTotal is cost + jv where it lies below the infeasible cost, the only pairs taken.
-    r.value = g.cost + jv;
-    r.level = WithOffGrid(vv, outside);
-    r.take = ok & (r.level < Splat(kInf)) & (jv < infeasible) & (r.value < infeasible);
-  } else {
-    r.value = ok ? (jv >= infeasible ? infeasible : g.cost + jv) : infeasible;  // PairTotal
-  }
+  r.jv = corner_sum(LoadQuads(st.j_cells, node));
+  const Vec vv = corner_sum(LoadQuads(st.v_cells, node));
+  r.value = g.cost + r.jv;
+  r.level = kInterior ? vv : WithOffGrid(vv, outside);
   return r;
 }
 
-template <bool kLevel, class Minimum>
-DPEM_LANES_INLINE void Run(const BilinearKernelStage& st, const double* x0, const double* x1,
-                           const double* cost, const uint8_t* feasible, int64_t count, Minimum* m) {
+DPEM_LANES_INLINE PlainMinimum RunPlain(const BilinearKernelStage& st, const double* x0,
+                                        const double* x1, const double* cost,
+                                        const uint8_t* feasible, int64_t count) {
   const Vec four = Splat(4.0), n = Splat(static_cast<double>(count));
+  PlainLanes m;
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   auto take = [&](const Group& g) {
-    const Lanes r = PairLanes<kLevel>(st, g);
-    if constexpr (kLevel) {
-      m->Take(r.take, r.level, r.value, index);
-    } else {
-      m->Take(index < n ? r.value : Splat(kInf), index);  // the padding is not a pair
-    }
+    m.Take(index < n ? PlainLanes4(st, g) : Splat(kInf), index);  // the padding is not a pair
     index += four;
   };
   int64_t p = 0;
   for (; p + 4 <= count; p += 4) take(Load(x0 + p, x1 + p, cost + p, feasible + p));
   if (p < count) take(LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p));
+  return m.Result(st.infeasible);
+}
+
+// The group of pairs p .. p + 3 (padded past count).
+DPEM_LANES_INLINE Group GroupAt(const double* x0, const double* x1, const double* cost,
+                                const uint8_t* feasible, int64_t count, int64_t p) {
+  if (p + 4 <= count) return Load(x0 + p, x1 + p, cost + p, feasible + p);
+  return LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p);
+}
+
+// LevelMinimum over the pairs NodeMinimizer lets in: usable, V < inf, J and the value below the
+// infeasible cost. V < least implies V < inf; V <= 0 does too, and value < best (<= infeasible)
+// implies value < infeasible. The least V's value is found again only where it is used (no pair
+// with V <= 0), from the same lanes.
+template <bool kInterior>
+DPEM_LANES_INLINE LevelMinimum RunLevel(const BilinearKernelStage& st, const LevelConstants& k,
+                                        const double* x0, const double* x1, const double* cost,
+                                        const uint8_t* feasible, int64_t count) {
+  const Vec zero = Splat(0.0), four = Splat(4.0);
+  Vec best = k.infeasible, best_index = Splat(-1.0);
+  Vec least = Splat(kInf), least_index = Splat(-1.0);
+  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
+  for (int64_t p = 0; p < count; p += 4) {
+    const LevelLanesOut r =
+        LevelLanes4<kInterior>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
+    const Mask in = r.ok & (r.jv < k.infeasible);
+    const Mask lower = in & (r.value < k.infeasible) & (r.level < least);
+    least = lower ? r.level : least;
+    least_index = lower ? index : least_index;
+    const Mask better = in & (r.level <= zero) & (r.value < best);
+    best = better ? r.value : best;
+    best_index = better ? index : best_index;
+    index += four;
+  }
+  LevelMinimum m(st.infeasible, kInf);
+  const Pick b = Least(best, best_index, best_index >= zero, best);
+  if (b.index >= 0) {
+    m.best = b.value;
+    m.best_p = b.index;
+  }
+  const Pick l = Least(least, least_index, least_index >= zero, least);
+  if (l.index >= 0) {
+    m.least_level = l.value;
+    m.least_p = l.index;
+    if (m.best_p < 0) {
+      const int64_t p = l.index & ~int64_t{3};
+      const LevelLanesOut again =
+          LevelLanes4<kInterior>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
+      m.least_level_value = again.value[l.index & 3];
+    }
+  }
+  return m;
+}
+
+// Whether every group's next states (the padding's zeros included) lie on both axes.
+DPEM_LANES_INLINE bool AllOnGrid(const BilinearKernelStage& st, const double* x0, const double* x1,
+                                 const double* cost, const uint8_t* feasible, int64_t count) {
+  const Vec lo0 = Splat(st.lo[0]), hi0 = Splat(st.hi[0]);
+  const Vec lo1 = Splat(st.lo[1]), hi1 = Splat(st.hi[1]);
+  Mask on = Mask{-1, -1, -1, -1};
+  for (int64_t p = 0; p < count; p += 4) {
+    const Group g = GroupAt(x0, x1, cost, feasible, count, p);
+    on &= (g.x0 >= lo0) & (g.x0 <= hi0) & (g.x1 >= lo1) & (g.x1 <= hi1);  // NaN is off
+  }
+  return (on[0] & on[1] & on[2] & on[3]) != 0;
 }
 
 #define DPEM_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
@@ -118,17 +221,25 @@ DPEM_LANES_INLINE void Run(const BilinearKernelStage& st, const double* x0, cons
 DPEM_KERNEL_CLONES PlainMinimum Plain(const BilinearKernelStage& st, const double* x0,
                                       const double* x1, const double* cost, const uint8_t* feasible,
                                       int64_t count) {
-  PlainLanes m;
-  Run<false>(st, x0, x1, cost, feasible, count, &m);
-  return m.Result(st.infeasible);
+  return RunPlain(st, x0, x1, cost, feasible, count);
 }
 
 DPEM_KERNEL_CLONES LevelMinimum Level(const BilinearKernelStage& st, const double* x0,
                                       const double* x1, const double* cost, const uint8_t* feasible,
                                       int64_t count) {
-  LevelLanes m(st.infeasible);
-  Run<true>(st, x0, x1, cost, feasible, count, &m);
-  return m.Result();
+  LevelConstants k;
+  for (int i = 0; i < 2; ++i) {
+    k.lo[i] = Splat(st.lo[i]);
+    k.hi[i] = Splat(st.hi[i]);
+    k.inverse_step[i] = Splat(st.inverse_step[i]);
+    k.last_cell[i] = Index{1, 1, 1, 1} * (st.last[i] - 1);
+  }
+  k.stride = Index{1, 1, 1, 1} * st.stride;
+  k.infeasible = Splat(st.infeasible);
+  if (AllOnGrid(st, x0, x1, cost, feasible, count)) {
+    return RunLevel<true>(st, k, x0, x1, cost, feasible, count);
+  }
+  return RunLevel<false>(st, k, x0, x1, cost, feasible, count);
 }
 
 }  // namespace

@@ -65,6 +65,12 @@ class NdMinimizer {
     // Two continuous states on uniform axes, interpolated: the fused kernel.
     bilinear_ = grid.dims() == 2 && continuous == 2 && stage_.axes[0].uniform &&
                 stage_.axes[1].uniform && !stage_.nearest;
+    // The level set's kernel locates next states clamped to the axes without testing that they
+    // lie on them: each axis's last node must.
+    for (int i = 0; i < 2 && bilinear_ && level_set_; ++i) {
+      const NdKernelAxis& a = stage_.axes[i];
+      bilinear_ = (a.hi - a.lo) * a.inverse_step <= a.last + Axis::kEdgeTolerance;
+    }
     if (bilinear_) {
       for (int i = 0; i < 2; ++i) {
         bilinear_stage_.lo[i] = stage_.axes[i].lo;
