@@ -75,7 +75,7 @@ DPEM_LANES_INLINE Vec PlainLanes4(const BilinearKernelStage& st, Group g) {
 // that every lane reads a cell of the table. Interior (kInterior): every next state of the node
 // lies on the grid (checked before the loop), so the clamp and WithOffGrid do nothing and go.
 struct LevelConstants {
-  Vec lo[2], hi[2], inverse_step[2], infeasible;
+  Vec lo[2], hi[2], inverse_step[2], scale[2], infeasible;
   Index last_cell[2], stride;
 };
 
@@ -98,8 +98,12 @@ DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const
   if constexpr (!kInterior) {
     r.ok &= (x[0] == x[0]) & (x[1] == x[1]);
     // max(max(-inf, OffGrid 0), OffGrid 1) for numbers, as LevelArrival::At.
-    outside = Max(OffGrid(x[0], st.lo[0], st.hi[0], st.scale[0]),
-                  OffGrid(x[1], st.lo[1], st.hi[1], st.scale[1]));
+    Vec off[2];
+    for (int i = 0; i < 2; ++i) {  // OffGrid, from the hoisted constants
+      const Vec below = k.lo[i] - x[i], above = x[i] - k.hi[i];
+      off[i] = (below < above ? above : below) * k.scale[i];
+    }
+    outside = Max(off[0], off[1]);
     for (int i = 0; i < 2; ++i) {
       // std::clamp for numbers (a zero's sign aside, which the location does not see); NaN -> lo.
       x[i] = x[i] > k.lo[i] ? x[i] : k.lo[i];
@@ -232,6 +236,7 @@ DPEM_KERNEL_CLONES LevelMinimum Level(const BilinearKernelStage& st, const doubl
     k.lo[i] = Splat(st.lo[i]);
     k.hi[i] = Splat(st.hi[i]);
     k.inverse_step[i] = Splat(st.inverse_step[i]);
+    k.scale[i] = Splat(st.scale[i]);
     k.last_cell[i] = Index{1, 1, 1, 1} * (st.last[i] - 1);
   }
   k.stride = Index{1, 1, 1, 1} * st.stride;

@@ -101,7 +101,8 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
   if constexpr (!kInterior) {
     Vec discrete;
     std::memcpy(&discrete, in.outside + j, sizeof discrete);
-    outside = Max(discrete, OffGrid(x, st.lo, st.hi, st.scale));
+    const Vec below = k.lo - x, above = x - k.hi;  // OffGrid, from the hoisted constants
+    outside = Max(discrete, (below < above ? above : below) * k.scale);
     // std::clamp for numbers (a zero's sign aside, which the location below does not see).
     x = x > k.lo ? x : k.lo;
     x = x < k.hi ? x : k.hi;
