@@ -76,9 +76,12 @@ int64_t PointsPerStage(const Problem& problem, const Options& options) {
 
 // Nodes per chunk of a stage on the discrete-shift path (NdShift), whose nodes need no per-pair
 // arrays: a few thousand pairs (microseconds), so that the threads finish a stage within a chunk
-// of each other; Options::block_pairs, where smaller, lets the tests cut a stage into many.
+// of each other; a multiple of 8 nodes where it can be, so that two threads' chunks share fewer
+// cache lines of the tables they write. Options::block_pairs, where smaller, lets the tests cut
+// a stage into many.
 int64_t NdShiftChunk(const Options& options, int64_t nu) {
-  return std::max<int64_t>(1, std::min<int64_t>(options.block_pairs, 2048) / nu);
+  const int64_t nodes = std::max<int64_t>(1, std::min<int64_t>(options.block_pairs, 2048) / nu);
+  return nodes >= 8 ? nodes / 8 * 8 : nodes;
 }
 
 int64_t StatesPerBlock(const Problem& problem, const Options& options) {
