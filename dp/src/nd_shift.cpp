@@ -40,6 +40,19 @@ bool Suits(const Problem& problem, const Options& options, int* continuous) {
 
 int64_t Padded(int64_t n) { return (n + 3) / 4 * 4; }
 
+// DiscreteIndex(axis, y), first by an exact match against a few labels: a label is its own node
+// (Axis::Locate lands on it within kEdgeTolerance, whatever the rounding of its arithmetic), and
+// the model's next labels are labels but for the odd pair, which the search takes as before. The
+// search cost most of the preparation of a stage.
+int NodeOfLabel(const Axis& axis, double y) {
+  if (axis.size() <= 16) {
+    for (int n = 0; n < axis.size(); ++n) {
+      if (axis[n] == y) return n;
+    }
+  }
+  return DiscreteIndex(axis, y);
+}
+
 int64_t Combinations(const StateGrid& grid) {
   int64_t n = 1;
   for (int i = 0; i < grid.dims(); ++i) n *= grid.axis(i).is_discrete() ? grid.axis(i).size() : 1;
@@ -191,7 +204,7 @@ void NdShift::Settle(int64_t d) {
       } else {
         rejected = rejected || !(y >= discrete_lower_[j] && y <= discrete_upper_[j]);
       }
-      const int node = DiscreteIndex(axis, y);
+      const int node = NodeOfLabel(axis, y);
       rejected = rejected || node < 0;
       base += std::max(node, 0) * grid.stride(i);
     }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "dpem/dp/axis.hpp"
 #include "dpem/dp/input_grid.hpp"
@@ -107,4 +108,27 @@ TEST(InputGrid, CombinationsAndNearest) {
   const double query[2] = {0.9, 2.2};
   EXPECT_EQ(g.NearestCombination(query), 2 + 1 * 3);
   EXPECT_TRUE(g.input(1).discrete);
+}
+
+TEST(Axis, EachLabelOfADiscreteAxisLocatesOnItsOwnNode) {
+  // The discrete-shift path takes a next label equal to label n as node n without locating it;
+  // Locate must agree: cell n with t = 0, or cell n - 1 with t = 1, whatever the rounding of
+  // (x - lo) / step.
+  std::vector<std::vector<double>> label_sets = {{0.0, 1.0}, {1, 2, 3, 4, 5, 6}, {-0.3, 0.0, 0.7}};
+  std::vector<double> tenths;
+  for (int n = 0; n <= 10; ++n) tenths.push_back(0.1 * n);  // evenly spaced, inexact steps
+  label_sets.push_back(tenths);
+  std::vector<double> thirds;
+  for (int n = 0; n < 7; ++n) thirds.push_back(1.0 / 3.0 * n - 1.0);
+  label_sets.push_back(thirds);
+  for (const auto& labels : label_sets) {
+    const dp::Axis axis = dp::Axis::Discrete(labels);
+    for (int n = 0; n < axis.size(); ++n) {
+      int cell = -1;
+      double t = -1.0;
+      ASSERT_TRUE(axis.Locate(axis[n], &cell, &t)) << n;
+      EXPECT_TRUE((cell == n && t == 0.0) || (cell == n - 1 && t == 1.0))
+          << "label " << n << " of " << labels.size() << ": cell " << cell << " t " << t;
+    }
+  }
 }
