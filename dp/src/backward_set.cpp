@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "detail/backward.hpp"
@@ -201,27 +202,41 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
     int64_t feasible_points = 0, input_points = 0;
 
     if (nd_shifted) {
-      // The stage's preparation and its nodes in one parallel region: the threads share the
-      // settling of the label combinations and the interleaving of the tables (done by one
-      // thread, these left the others waiting and a stage's start to a thread's wake-up), then
-      // take the nodes in chunks small enough that the threads end the stage together.
+      // The stage's preparation and its nodes in one parallel region, as one list of tasks that
+      // the threads claim in order: first the parts of the preparation (a label combination to
+      // settle, a range of the tables to interleave), then the nodes in chunks small enough that
+      // the threads end the stage together. Done by one thread, the preparation left the others
+      // waiting; behind a barrier, a thread the machine's other work took away stalled the
+      // other twice a stage. A node reads all of its combination's inputs and any cell, so a
+      // chunk waits for the parts still in hand (every part was claimed before it, by a thread
+      // that is doing it): a few microseconds at most, where a barrier waited for the slowest.
       const int64_t nodes = problem.grid.num_nodes();  // the stage's points
       const int64_t chunk = NdShiftChunk(options, nu);
       const int64_t num_chunks = (nodes + chunk - 1) / chunk;
       const int64_t parts = nd_shift.num_parts();
+      const int64_t tasks = parts + num_chunks;
+      struct alignas(64) Counter {
+        std::atomic<int64_t> value{0};
+      };
+      Counter next_task, parts_done;
 #pragma omp parallel num_threads(threads) reduction(+ : feasible_points, input_points)
       {
         Workspace& ws = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 1)
-        for (int64_t part = 0; part < parts; ++part) {
-          nd_shift.SettlePart(part, next_table, next_level);
-        }
-        // (the loop's barrier: every node reads all of its combination's inputs and any cell)
-#pragma omp for schedule(dynamic, 1)
-        for (int64_t c = 0; c < num_chunks; ++c) {
+        for (;;) {
+          const int64_t task = next_task.value.fetch_add(1, std::memory_order_relaxed);
+          if (task >= tasks) break;
+          if (task < parts) {
+            nd_shift.SettlePart(task, next_table, next_level);
+            parts_done.value.fetch_add(1, std::memory_order_release);
+            continue;
+          }
+          for (int spins = 0; parts_done.value.load(std::memory_order_acquire) < parts; ++spins) {
+            if (spins >= 64) std::this_thread::yield();  // the part's thread lost its core
+          }
           if (abort) continue;
           try {
             ws.minimizer.SetStage(k + 1, next_table, next_level, nullptr);
+            const int64_t c = task - parts;
             const int64_t end = std::min(nodes, (c + 1) * chunk);
             for (int64_t node = c * chunk; node < end; ++node) {
               const NodeResult r =
