@@ -1,9 +1,11 @@
 // The N-dimensional path's kernel for its commonest case, two continuous states on uniform axes
 // (the general, non-shift path: the model's next states are given per pair): a node's pairs
 // located, interpolated in J (and V, level set) and minimized in one pass, in explicit 4-wide SIMD
-// compiled for AVX2 and for the baseline x86-64. Lane by lane it performs the operations of
+// compiled for AVX2 and for the baseline x86-64. Lane by lane it performs the arithmetic of
 // NdKernelValues (Arrival::PairValue, LevelArrival::At) and of the minimum rules in the same
-// order, so results are bitwise those of the general code whatever the instruction set.
+// order, so results are bitwise those of the general code whatever the instruction set. The
+// level set's lanes skip tests that others imply or that cannot fail there (see
+// bilinear_kernel.cpp): the same pairs are let in, with the same values.
 #pragma once
 
 #include <cstdint>

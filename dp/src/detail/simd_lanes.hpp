@@ -1,8 +1,9 @@
 // What the 4-wide SIMD kernels of the multi-state fast paths share (nd_shift_kernel.cpp,
 // bilinear_kernel.cpp): the lane types, the location on a uniform axis (Axis::LocateUniform lane
-// by lane) and the running minima of the plain and level-set rules over groups of four pairs,
-// reduced to what PlainMinimum and LevelMinimum would find pair by pair. Only for translation
-// units compiled with -Wno-psabi semantics (the vectors pass between inlined functions only).
+// by lane) and the running minimum of the plain rule over groups of four pairs, reduced to what
+// PlainMinimum would find pair by pair (each level-set kernel keeps its own, with fewer tests).
+// Only for translation units compiled with -Wno-psabi semantics (the vectors pass between inlined
+// functions only).
 #pragma once
 
 #include <cstdint>
@@ -51,16 +52,7 @@ DPEM_LANES_INLINE Located LocateUniform(Vec x, double lo, double inverse_step, i
   return r;
 }
 
-// Level set: OffGrid and std::clamp over four values.
-DPEM_LANES_INLINE Vec OffGrid(Vec x, double lo, double hi, double scale) {
-  const Vec below = Splat(lo) - x, above = x - Splat(hi);
-  return (below < above ? above : below) * Splat(scale);
-}
 DPEM_LANES_INLINE Vec Max(Vec a, Vec b) { return a < b ? b : a; }  // std::max(a, b)
-DPEM_LANES_INLINE Vec Clamp(Vec x, double lo, double hi) {
-  const Vec l = Splat(lo), h = Splat(hi);
-  return x < l ? l : (h < x ? h : x);
-}
 
 // The four values at each lane's `node` of a table of quads (4 doubles per node, 32-byte
 // aligned), as four vectors: column i holds each lane's value i.
@@ -126,43 +118,6 @@ struct PlainLanes {
     m.best_p = p.index;
     return m;
   }
-};
-
-// LevelMinimum over groups of four pairs.
-struct LevelLanes {
-  explicit LevelLanes(double infeasible)
-      : best(Splat(infeasible)), least_value(Splat(infeasible)), infeasible_(infeasible) {}
-  Vec best, best_index = Splat(-1.0);
-  Vec least = Splat(kInf), least_value, least_index = Splat(-1.0);
-  // LevelMinimum::Take for the lanes where `take` (the pairs NodeMinimizer lets in).
-  DPEM_LANES_INLINE void Take(Mask take, Vec level, Vec value, Vec index) {
-    const Mask lower = take & (level < least);
-    least = lower ? level : least;
-    least_value = lower ? value : least_value;
-    least_index = lower ? index : least_index;
-    const Mask better = take & (level <= Splat(0.0)) & (value < best);
-    best = better ? value : best;
-    best_index = better ? index : best_index;
-  }
-  DPEM_LANES_INLINE LevelMinimum Result() const {
-    LevelMinimum m(infeasible_, kInf);
-    const Vec zero = Splat(0.0);
-    const Pick b = Least(best, best_index, best_index >= zero, best);
-    if (b.index >= 0) {
-      m.best = b.value;
-      m.best_p = b.index;
-    }
-    const Pick l = Least(least, least_index, least_index >= zero, least_value);
-    if (l.index >= 0) {
-      m.least_level = l.value;
-      m.least_level_value = l.carried;
-      m.least_p = l.index;
-    }
-    return m;
-  }
-
- private:
-  double infeasible_;
 };
 
 }  // namespace dpem::dp::detail::simd
