@@ -28,11 +28,30 @@ bool Suits(const Problem& problem, const Options& options, int* continuous) {
   if (found < 0) return false;
   const Axis& axis = grid.axis(found);
   if (!axis.is_uniform() || axis.size() < 2) return false;
+  // The level set's kernel locates next states clamped to the axis without testing that they
+  // lie on it: its last node must.
+  if (options.boundary == Boundary::kLevelSet && !((axis.hi() - axis.lo()) * axis.inverse_step() <=
+                                                   (axis.size() - 1) + Axis::kEdgeTolerance)) {
+    return false;
+  }
   *continuous = found;
   return true;
 }
 
 int64_t Padded(int64_t n) { return (n + 3) / 4 * 4; }
+
+// DiscreteIndex(axis, y), first by an exact match against a few labels: a label is its own node
+// (Axis::Locate lands on it within kEdgeTolerance, whatever the rounding of its arithmetic), and
+// the model's next labels are labels but for the odd pair, which the search takes as before. The
+// search cost most of the preparation of a stage.
+int NodeOfLabel(const Axis& axis, double y) {
+  if (axis.size() <= 16) {
+    for (int n = 0; n < axis.size(); ++n) {
+      if (axis[n] == y) return n;
+    }
+  }
+  return DiscreteIndex(axis, y);
+}
 
 int64_t Combinations(const StateGrid& grid) {
   int64_t n = 1;
@@ -49,8 +68,8 @@ int64_t NdShift::Bytes(const Problem& problem, const Options& options) {
   const int64_t nu = problem.inputs.num_combinations();
   const int64_t per_input = Combinations(problem.grid) * Padded(nu) * (4 * 8 + 4);
   const int64_t cells = nodes * (options.boundary == Boundary::kLevelSet ? 4 : 2) * 8;
-  return per_input + cells + nodes * (4 + 8 * problem.grid.dims()) +
-         nu * (problem.grid.dims() * 8 + 9);
+  const int64_t answers = Combinations(problem.grid) * nu * (problem.grid.dims() * 8 + 9);
+  return per_input + cells + nodes * (4 + 8 * problem.grid.dims()) + answers;
 }
 
 NdShift::NdShift(const Problem& problem, const Options& options) : problem_(problem) {
@@ -84,7 +103,11 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   // Sized once per solve; the padding stays unusable.
   const auto entries = static_cast<std::size_t>(combinations_ * padded_);
   increment_.assign(entries, 0.0);
-  cost_d_.assign(entries, 0.0);
+  // The level set's padding: NaN costs and zero increments, as its unusable pairs (Settle).
+  cost_d_.assign(entries, level_set_ ? std::nan("") : 0.0);
+  least_increment_.assign(static_cast<std::size_t>(combinations_), 0.0);
+  most_increment_.assign(static_cast<std::size_t>(combinations_), 0.0);
+  interior_.assign(static_cast<std::size_t>(combinations_), 0);
   outside_.assign(entries, -kInf);
   usable_.assign(entries, 0);
   base_.assign(entries, 0);
@@ -92,12 +115,18 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   cells_.assign(static_cast<std::size_t>(nodes * (level_set_ ? 4 : 2) + 8), 0.0);
   const auto address = reinterpret_cast<std::uintptr_t>(cells_.data());
   cells_begin_ = cells_.data() + ((64 - address % 64) % 64) / sizeof(double);
+  // Parts of the interleaving large enough that a part's start costs little against its work,
+  // small enough that the threads share it.
+  interleave_nodes_ = 512;
+  interleave_parts_ = (nodes + interleave_nodes_ - 1) / interleave_nodes_;
   labels_.assign(static_cast<std::size_t>(grid.dims()), std::nan(""));
-  const auto nu = static_cast<std::size_t>(nu_);
-  next_.assign(static_cast<std::size_t>(grid.dims()), std::vector<double>(nu));
-  for (auto& v : next_) next_ptrs_.push_back(v.data());
-  cost_.resize(nu);
-  feasible_.resize(nu);
+  const auto answers = static_cast<std::size_t>(combinations_ * nu_);
+  next_.assign(answers * static_cast<std::size_t>(grid.dims()), 0.0);
+  for (int64_t d = 0; d < combinations_ * grid.dims(); ++d) {
+    next_ptrs_.push_back(next_.data() + d * nu_);
+  }
+  cost_.resize(answers);
+  feasible_.resize(answers);
 
   const Axis& axis = grid.axis(continuous_);
   kernel_.lo = axis.lo();
@@ -110,8 +139,7 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   kernel_.infeasible = options.infeasible_cost;
 }
 
-bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& inputs,
-                      const double* table, const double* level) {
+bool NdShift::Ask(const Model& model, const Stage& stage, const InputTable& inputs) {
   const int k_next = stage.k + 1;
   if (!eligible_ || k_next >= problem_.num_stages) return false;
   const StateGrid& grid = problem_.grid;
@@ -128,66 +156,99 @@ bool NdShift::Prepare(const Model& model, const Stage& stage, const InputTable& 
       labels_[static_cast<std::size_t>(i)] = grid.axis(i)[static_cast<int>(rest % size)];
       rest /= size;
     }
-    std::fill(feasible_.begin(), feasible_.end(), uint8_t{1});
+    const std::size_t offset = static_cast<std::size_t>(d * nu_);
+    uint8_t* feasible = feasible_.data() + offset;
+    std::fill_n(feasible, nu_, uint8_t{1});
     if (!model.StateShift(stage, inputs.combinations(), inputs.stage_values(), labels_.data(),
-                          next_ptrs_.data(), cost_.data(), feasible_.data())) {
+                          next_ptrs_.data() + d * grid.dims(), cost_.data() + offset, feasible)) {
       return false;
     }
-    Settle(d);
   }
   if (!level_set_) {
     kernel_.lower = problem_.LowerBound(k_next, continuous_) - tol;
     kernel_.upper = problem_.UpperBound(k_next, continuous_) + tol;
   }
-  InterleaveTables(table, level);
   return true;
+}
+
+void NdShift::SettlePart(int64_t part, const double* table, const double* level) {
+  if (part < combinations_) {
+    Settle(part);
+    return;
+  }
+  const int64_t begin = (part - combinations_) * interleave_nodes_;
+  InterleaveTables(table, level, begin,
+                   std::min(begin + interleave_nodes_, problem_.grid.num_nodes()));
 }
 
 void NdShift::Settle(int64_t d) {
   const StateGrid& grid = problem_.grid;
   const std::size_t offset = static_cast<std::size_t>(d * padded_);
+  const std::size_t answers = static_cast<std::size_t>(d * nu_);
+  const double* const* next = next_ptrs_.data() + d * grid.dims();
+  double least = kInf, most = -kInf;
+  bool interior = true;
   for (int64_t c = 0; c < nu_; ++c) {
     const auto u = static_cast<std::size_t>(c);
     // NdKernelValues' rules for the discrete states, in state order.
-    bool rejected = !UsablePair(feasible_[u], cost_[u]);
+    bool rejected = !UsablePair(feasible_[answers + u], cost_[answers + u]);
     double outside = -kInf;
     int64_t base = 0;
     for (std::size_t j = 0; j < discrete_.size(); ++j) {
       const int i = discrete_[j];
       const Axis& axis = grid.axis(i);
-      double y = next_[static_cast<std::size_t>(i)][u];
+      double y = next[i][u];
       if (level_set_) {
         outside = std::max(outside, OffGrid(y, axis.lo(), axis.hi(), discrete_scale_[j]));
         y = std::clamp(y, axis.lo(), axis.hi());
       } else {
         rejected = rejected || !(y >= discrete_lower_[j] && y <= discrete_upper_[j]);
       }
-      const int node = DiscreteIndex(axis, y);
+      const int node = NodeOfLabel(axis, y);
       rejected = rejected || node < 0;
       base += std::max(node, 0) * grid.stride(i);
     }
-    increment_[offset + u] = next_[static_cast<std::size_t>(continuous_)][u];
-    cost_d_[offset + u] = cost_[u];
+    double increment = next[continuous_][u];
+    double cost = cost_[answers + u];
+    if (level_set_) {
+      // The level set's kernel reads no mask: an unusable pair's NaN cost keeps it out, and its
+      // zero increment (any number would do) keeps its next state on the axis.
+      rejected = rejected || std::isnan(increment);
+      if (rejected) {
+        increment = 0.0;
+        cost = std::nan("");
+      }
+      least = std::min(least, increment);
+      most = std::max(most, increment);
+      interior = interior && (rejected || outside <= 0.0);  // a rejected pair is never taken
+    }
+    increment_[offset + u] = increment;
+    cost_d_[offset + u] = cost;
     usable_[offset + u] = rejected ? 0 : -1;
     base_[offset + u] = static_cast<int32_t>(base);
     outside_[offset + u] = outside;
   }
+  // The padding: increment 0, outside -inf.
+  least_increment_[static_cast<std::size_t>(d)] = nu_ < padded_ ? std::min(least, 0.0) : least;
+  most_increment_[static_cast<std::size_t>(d)] = nu_ < padded_ ? std::max(most, 0.0) : most;
+  interior_[static_cast<std::size_t>(d)] = interior ? 1 : 0;
 }
 
-void NdShift::InterleaveTables(const double* table, const double* level) {
-  const int64_t nodes = problem_.grid.num_nodes();
+void NdShift::InterleaveTables(const double* table, const double* level, int64_t begin,
+                               int64_t end) {
   const int64_t stride = kernel_.stride;
   // Only nodes that start a cell along the continuous axis are read.
+  end = std::min(end, problem_.grid.num_nodes() - stride);
   double* out = cells_begin_;
   if (level_set_) {
-    for (int64_t b = 0; b + stride < nodes; ++b) {
+    for (int64_t b = begin; b < end; ++b) {
       out[4 * b] = table[b];
       out[4 * b + 1] = table[b + stride];
       out[4 * b + 2] = level[b];
       out[4 * b + 3] = level[b + stride];
     }
   } else {
-    for (int64_t b = 0; b + stride < nodes; ++b) {
+    for (int64_t b = begin; b < end; ++b) {
       out[2 * b] = table[b];
       out[2 * b + 1] = table[b + stride];
     }
@@ -205,6 +266,10 @@ NdShiftInputs NdShift::InputsOf(int64_t node) const {
   in.outside = outside_.data() + offset;
   in.count = nu_;
   in.padded = padded_;
+  const auto d = static_cast<std::size_t>(combination_of_node_[static_cast<std::size_t>(node)]);
+  in.least_increment = least_increment_[d];
+  in.most_increment = most_increment_[d];
+  in.interior = interior_[d] != 0;
   return in;
 }
 
