@@ -226,7 +226,15 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
           const int64_t task = next_task.value.fetch_add(1, std::memory_order_relaxed);
           if (task >= tasks) break;
           if (task < parts) {
-            nd_shift.SettlePart(task, next_table, next_level);
+            // Counted done even when it fails, so that no thread waits for it forever; the
+            // error then ends the stage.
+            try {
+              nd_shift.SettlePart(task, next_table, next_level);
+            } catch (...) {
+              std::lock_guard<std::mutex> lock(error_mutex);
+              if (!error) error = std::current_exception();
+              abort = true;
+            }
             parts_done.value.fetch_add(1, std::memory_order_release);
             continue;
           }
