@@ -19,7 +19,7 @@ namespace {
 using Vec = double __attribute__((vector_size(32)));
 using Index = int32_t __attribute__((vector_size(16)));
 
-inline Vec Splat(double v) { return Vec{v, v, v, v}; }
+inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
 
 // One node: min over its inputs of cost + J(x_next), 4 pairs at a time.
 __attribute__((target_clones("avx2", "default"))) double NodeMinimum(

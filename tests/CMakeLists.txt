@@ -14,20 +14,60 @@ function(dpem_add_test_folder folder)
     return()
   endif()
   set(target dpem_tests_${folder})
-  add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${target} PRIVATE DPEM_TEST_DATA_DIR="${DPEM_TEST_DATA_DIR}")
-  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  dpem_configure_target(${target} PRECOMPILE <gtest/gtest.h> <gmock/gmock.h>)
+  # The objects apart, so that another executable can link the same tests (see below).
+  add_library(${target}_objects OBJECT ${sources})
+  target_link_libraries(${target}_objects PUBLIC ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${target}_objects PRIVATE DPEM_TEST_DATA_DIR="${DPEM_TEST_DATA_DIR}")
+  target_include_directories(${target}_objects PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  dpem_configure_target(${target}_objects PRECOMPILE <gtest/gtest.h> <gmock/gmock.h>)
+  add_executable(${target} $<TARGET_OBJECTS:${target}_objects>)
+  target_link_libraries(${target} PRIVATE ${target}_objects)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+
+# A folder's tests once more with the SIMD kernels of a library compiled at -O0, linked ahead of
+# the library so that they replace its (-O3) copies. Without optimization nothing is inlined unless
+# it must be, and a vector passed by value between a helper and the AVX2 clone comes back in the
+# wrong register: this is what a user's Debug build runs, and the release tests cannot see it. Only
+# the kernels are unoptimized, so it costs one more link of the folder's tests, not a Debug build.
+# dpem_add_unoptimized_kernel_tests(folder FILTER gtest-filter KERNELS library-source...)
+option(DPEM_TEST_UNOPTIMIZED_KERNELS "Run tests against -O0 builds of the SIMD kernels" ON)
+function(dpem_add_unoptimized_kernel_tests folder)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "FILTER" "KERNELS")
+  if(NOT DPEM_TEST_UNOPTIMIZED_KERNELS OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    return()
+  endif()
+  set(kernels "")
+  set(private_dirs "")
+  foreach(kernel ${arg_KERNELS})
+    list(APPEND kernels "${PROJECT_SOURCE_DIR}/${kernel}")
+    get_filename_component(dir "${PROJECT_SOURCE_DIR}/${kernel}" DIRECTORY)
+    list(APPEND private_dirs "${dir}")
+  endforeach()
+  set_source_files_properties(${kernels} PROPERTIES COMPILE_OPTIONS "-O0" SKIP_PRECOMPILE_HEADERS ON)
+  set(target dpem_tests_${folder}_unoptimized_kernels)
+  add_executable(${target} ${kernels} $<TARGET_OBJECTS:dpem_tests_${folder}_objects>)
+  target_link_libraries(${target} PRIVATE dpem_tests_${folder}_objects)
+  target_include_directories(${target} PRIVATE ${private_dirs})
+  # The library's rounding rule and instruction set; the warnings are the library's concern.
+  target_compile_options(${target} PRIVATE -ffp-contract=off $<$<BOOL:${DPEM_NATIVE}>:-march=native>)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX "unoptimized_kernels."
+                       TEST_FILTER "${arg_FILTER}")
+endfunction()
+
 dpem_add_test_folder(dp dpem::dp)
+dpem_add_unoptimized_kernel_tests(dp FILTER "*" KERNELS
+  dp/src/uniform_kernel.cpp dp/src/bilinear_kernel.cpp dp/src/nd_shift_kernel.cpp
+  dp/src/nd_kernel.cpp)
 if(TARGET dpem::models)
   dpem_add_test_folder(models dpem::models Matio::Matio)
 endif()
 if(TARGET dpem::problems)
   dpem_add_test_folder(problems dpem::problems)
+  # The SOC-dependent battery's 4-wide pair group, through the HEV problems that use it.
+  dpem_add_unoptimized_kernel_tests(problems FILTER "ParallelHev.*:SeriesHev.*:PowerSplit.*"
+    KERNELS problems/src/soc_group.cpp)
 endif()
 if(TARGET dpem::controllers)
   dpem_add_test_folder(controllers dpem::controllers)

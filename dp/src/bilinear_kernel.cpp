@@ -84,6 +84,16 @@ struct LevelLanesOut {
   Mask ok;
 };
 
+// The bilinear corner sum of four lanes' cells, each weight's corner only where it is positive.
+// (A function, not a lambda: a lambda's body is not inlined at -O0, and a vector returned by value
+// across the ISA boundary of the AVX2 clone comes back in the wrong register.)
+DPEM_LANES_INLINE Vec CornerSum(const Vec (&w)[4], const Mask (&positive)[4], const Quads& q) {
+  const Vec corner[4] = {q.c0, q.c1, q.c2, q.c3};
+  Vec sum = Splat(0.0);
+  for (int c = 0; c < 4; ++c) sum = sum + (positive[c] ? w[c] * corner[c] : Splat(0.0));
+  return sum;
+}
+
 template <bool kInterior>
 DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const LevelConstants& k,
                                             Group g) {
@@ -127,14 +137,8 @@ DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const
   const Vec w[4] = {u0 * u1, t[0] * u1, u0 * t[1], t[0] * t[1]};
   Mask positive[4];
   for (int c = 0; c < 4; ++c) positive[c] = w[c] > zero;
-  auto corner_sum = [&](const Quads& q) {
-    const Vec corner[4] = {q.c0, q.c1, q.c2, q.c3};
-    Vec sum = zero;
-    for (int c = 0; c < 4; ++c) sum = sum + (positive[c] ? w[c] * corner[c] : zero);
-    return sum;
-  };
-  r.jv = corner_sum(LoadQuads(st.j_cells, node));
-  const Vec vv = corner_sum(LoadQuads(st.v_cells, node));
+  r.jv = CornerSum(w, positive, LoadQuads(st.j_cells, node));
+  const Vec vv = CornerSum(w, positive, LoadQuads(st.v_cells, node));
   r.value = g.cost + r.jv;
   r.level = kInterior ? vv : WithOffGrid(vv, outside);
   return r;
@@ -146,13 +150,15 @@ DPEM_LANES_INLINE PlainMinimum RunPlain(const BilinearKernelStage& st, const dou
   const Vec four = Splat(4.0), n = Splat(static_cast<double>(count));
   PlainLanes m;
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
-  auto take = [&](const Group& g) {
-    m.Take(index < n ? PlainLanes4(st, g) : Splat(kInf), index);  // the padding is not a pair
-    index += four;
-  };
   int64_t p = 0;
-  for (; p + 4 <= count; p += 4) take(Load(x0 + p, x1 + p, cost + p, feasible + p));
-  if (p < count) take(LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p));
+  for (; p + 4 <= count; p += 4) {
+    m.Take(PlainLanes4(st, Load(x0 + p, x1 + p, cost + p, feasible + p)), index);
+    index += four;
+  }
+  if (p < count) {  // the padding is not a pair
+    const Vec tail = PlainLanes4(st, LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p));
+    m.Take(index < n ? tail : Splat(kInf), index);
+  }
   return m.Result(st.infeasible);
 }
 

@@ -18,7 +18,7 @@ using Vec2 = double __attribute__((vector_size(16)));
 using Offset = uint32_t __attribute__((vector_size(16)));
 constexpr double kTol = Axis::kEdgeTolerance;
 
-inline Vec Splat(double v) { return Vec{v, v, v, v}; }
+inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
 
 // One pair, for the lanes that do not fill a vector: the same operations as a lane.
 template <bool kLine, bool kNearest>

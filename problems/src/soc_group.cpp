@@ -14,7 +14,7 @@ namespace {
 using Vec = double __attribute__((vector_size(32)));
 using Mask = int64_t __attribute__((vector_size(32)));
 
-inline Vec Splat(double v) { return Vec{v, v, v, v}; }
+inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
 
 struct GroupConstants {
   double ocv, ocv_squared, four_r_dis, four_r_chg, peak_dis, peak_chg;
