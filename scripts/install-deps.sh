@@ -11,6 +11,7 @@ packages=(
   clang-14 libclang-rt-14-dev libomp-14-dev
   python3 python3-dev pybind11-dev python3-numpy python3-matplotlib python3-pytest
   python3-pandas python3-venv python3-pip python3-setuptools python3-wheel
+  octave liboctave-dev openmpi-bin libopenmpi-dev
 )
 
 missing=()
