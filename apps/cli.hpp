@@ -65,6 +65,18 @@ struct CompareFlags {
   bool no_plots = false;
 };
 
+// The flags of `dpem sweep FILE`.
+struct SweepFlags {
+  std::string file;
+  std::string out;             // "" = the table on stdout, no journal
+  int jobs = 0;                // points at once per process; 0 = the cores (1 per rank over MPI)
+  int threads = 0;             // each point's threads; 0 = 1
+  bool resume = false;         // continue the sweep whose journal --out holds
+  bool yes = false;            // run more than kSweepPointsWithoutYes points
+  bool point_folders = false;  // OUT/points/<i>/ with each point's summary, trajectory, run.toml
+  bool quiet = false;
+};
+
 // A cycle by name, data: path, CSV or MAT file (models::LoadCycle), `mat_vars` choosing a MAT
 // file's variables; UsageError otherwise.
 models::Cycle LoadCycle(const std::string& spec, const std::string& mat_vars = "");

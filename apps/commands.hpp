@@ -10,6 +10,7 @@ namespace dpem::cli {
 
 int RunSolve(const SolveFlags& flags);
 int RunCompare(const CompareFlags& flags);
+int RunSweep(const SweepFlags& flags);
 int RunControllers();
 int RunCycles();
 // With run_file, the whole run file of the problem's defaults (run_file.hpp).

@@ -137,6 +137,28 @@ void AddRunFlags(CLI::App* cmd, dpem::cli::RunFlags& f) {
   cmd->add_flag("--no-plots", f.no_plots, "compare: write no plots");
 }
 
+// The flags of `dpem sweep FILE`.
+void AddSweepFlags(CLI::App* cmd, dpem::cli::SweepFlags& f) {
+  cmd->add_option("file", f.file,
+                  "the sweep file: a run file (dpem info PROBLEM --run-file) with a [sweep] table "
+                  "of lists, ranges {from, to, step}, cycles = [...] or points = [{...}, ...]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", f.out,
+                  "the sweep's folder: table.csv, table.json, stats.json, and the journal that "
+                  "--resume continues (without it: the table on stdout)");
+  cmd->add_option("--jobs", f.jobs, "points solved at once (default: the cores; 1 per MPI rank)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--threads", f.threads, "threads of each point's solve (default 1)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_flag("--resume", f.resume, "continue the sweep of --out: solve the points it lacks");
+  cmd->add_flag("--yes", f.yes, "run a sweep of more than a million points");
+  cmd->add_flag("--point-folders", f.point_folders,
+                "also write each point's summary.json, trajectory.csv and run.toml to "
+                "OUT/points/<point>/");
+  cmd->add_flag("-q,--quiet", f.quiet, "print nothing but errors");
+}
+
 constexpr const char* kFooter = R"(Exit codes:
   0  optimal (solve), every controller completed (compare), converged (sdp)
   1  internal error; sdp: the solve did not converge
@@ -196,6 +218,13 @@ int main(int argc, char** argv) {
       "run", "run what a run file describes (solve or compare), reproducing a result's run.toml");
   AddRunFlags(run, run_flags);
 
+  SweepFlags sweep_flags;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "solve every point of a design sweep (lists and ranges of parameters, cycles), "
+      "in threads or over MPI ranks (mpirun -n R dpem sweep FILE), into one table");
+  AddSweepFlags(sweep, sweep_flags);
+
   std::string info_problem;
   bool info_run_file = false;
   CLI::App* info = app.add_subcommand("info", "print a problem's reference parameters as TOML");
@@ -224,6 +253,7 @@ int main(int argc, char** argv) {
     if (controllers->parsed()) return RunControllers();
     if (cycles->parsed()) return RunCycles();
     if (run->parsed()) return RunRunFile(run_flags);
+    if (sweep->parsed()) return RunSweep(sweep_flags);
     if (info->parsed()) return RunInfo(info_problem, info_run_file);
     if (sdp->parsed()) return RunSdp(sdp_flags);
   } catch (const UsageError& e) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 #include "commands.hpp"
@@ -122,25 +123,49 @@ problems::ParameterSet RunParameters(RunValues& v, problems::PowertrainProblem& 
   return s;
 }
 
-RunFile LoadRunFile(const std::string& file, const controllers::ControllerRegistry& registry) {
+namespace {
+
+// The problem's run file read by `load` (a file or a text) into its parameters.
+RunFile LoadRun(const std::string& problem, const std::string& source,
+                const controllers::ControllerRegistry& registry,
+                const std::function<void(problems::ParameterSet&)>& load) {
   RunFile r;
   try {
-    r.values.problem = problems::ParameterSet::PeekText(file, "run.problem");
+    r.values.problem = problem;
     if (r.values.problem.empty()) {
-      throw problems::ConfigError(file + ": no [run] problem: the run file names its problem");
+      throw problems::ConfigError(source + ": no [run] problem: the run file names its problem");
     }
     r.problem = problems::MakeProblem(r.values.problem);
     r.values.solver = SolverValues::From(r.problem->DefaultOptions());
     r.settings = registry.DefaultSettings();
     problems::ParameterSet s = RunParameters(r.values, *r.problem, &r.settings);
-    s.LoadFile(file);
+    load(s);
   } catch (const problems::ConfigError& e) {
     throw UsageError(e.what());
   }
   if (const std::string bad = r.settings.Validate(); !bad.empty()) {
-    throw UsageError(file + ": " + bad);
+    throw UsageError(source + ": " + bad);
   }
   return r;
+}
+
+}  // namespace
+
+RunFile LoadRunFile(const std::string& file, const controllers::ControllerRegistry& registry) {
+  std::string problem;
+  try {
+    problem = problems::ParameterSet::PeekText(file, "run.problem");
+  } catch (const problems::ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  return LoadRun(problem, file, registry, [&](problems::ParameterSet& s) { s.LoadFile(file); });
+}
+
+RunFile LoadRunText(const std::string& text, const std::string& problem, const std::string& source,
+                    const std::filesystem::path& base_dir,
+                    const controllers::ControllerRegistry& registry) {
+  return LoadRun(problem, source, registry,
+                 [&](problems::ParameterSet& s) { s.LoadString(text, source, base_dir); });
 }
 
 std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& problem,

@@ -6,6 +6,7 @@
 // holds the fully resolved `run.toml` of its run, which `dpem run` reproduces bit for bit.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -52,6 +53,11 @@ struct RunFile {
 };
 // Reads FILE; UsageError naming the file, line and key for anything wrong.
 RunFile LoadRunFile(const std::string& file, const controllers::ControllerRegistry& registry);
+// The same from a text of `problem`'s parameters (a sweep's point), `source` naming it in errors
+// and relative paths taken from base_dir.
+RunFile LoadRunText(const std::string& text, const std::string& problem, const std::string& source,
+                    const std::filesystem::path& base_dir,
+                    const controllers::ControllerRegistry& registry);
 
 // The resolved run file of a run: the problem as configured (its `cycle` set to the cycle used),
 // the command, controllers, grids and options as used.

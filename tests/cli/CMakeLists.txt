@@ -13,6 +13,12 @@ target_compile_definitions(dpem_tests_cli PRIVATE DPEM_BINARY="$<TARGET_FILE:dpe
 if(TARGET dpem::sdp)
   target_compile_definitions(dpem_tests_cli PRIVATE DPEM_HAVE_SDP=1)  # compare lists sdp too
 endif()
+# The sweep's MPI tests (mpirun -n 2 and 3) where dpem has MPI; off in the asan preset, whose
+# leak checker reports OpenMPI's own allocations.
+option(DPEM_TEST_MPI "Run dpem sweep's tests over MPI ranks" ON)
+if(DPEM_TEST_MPI AND DPEM_SWEEP_MPIEXEC)
+  target_compile_definitions(dpem_tests_cli PRIVATE DPEM_MPIEXEC="${DPEM_SWEEP_MPIEXEC}")
+endif()
 add_dependencies(dpem_tests_cli dpem)
 dpem_configure_target(dpem_tests_cli PRECOMPILE <gtest/gtest.h> <nlohmann/json.hpp>)
 gtest_discover_tests(dpem_tests_cli DISCOVERY_TIMEOUT 60)

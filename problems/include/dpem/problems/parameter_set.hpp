@@ -62,6 +62,8 @@ class ParameterSet {
   void Validate() const;
   // The current value of a number parameter, NaN when no number parameter has this key.
   double NumberValue(const std::string& key) const;
+  // Whether a file may set `key` ("table.name"; former spellings included).
+  bool Has(const std::string& key) const { return Find(key) != nullptr; }
   // Every parameter with its current value, unit, range and description.
   std::string ToToml() const;
   // The string at `key` ("table.name") of a TOML file, "" when the file has none (what decides

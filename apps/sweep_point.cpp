@@ -1,0 +1,100 @@
+#include "sweep_point.hpp"
+
+#include <toml++/toml.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "cli.hpp"
+#include "dpem/dp/solver.hpp"
+#include "dpem/problems/output.hpp"
+#include "dpem/problems/summary.hpp"
+#include "interrupt.hpp"
+#include "run_file.hpp"
+
+namespace dpem::cli {
+
+namespace {
+
+nlohmann::json JsonOfLiteral(const std::string& literal) {
+  if (literal.empty()) return nullptr;  // an explicit point that leaves the key at the file's
+  const toml::table t = toml::parse("v = " + literal);
+  const toml::node& v = *t.get("v");
+  if (auto i = v.value_exact<int64_t>()) return *i;
+  if (auto d = v.value_exact<double>()) return std::isfinite(*d) ? nlohmann::json(*d) : nullptr;
+  if (auto b = v.value_exact<bool>()) return *b;
+  if (auto s = v.value_exact<std::string>()) return *s;
+  return literal;
+}
+
+// NaN and infinities as null, as summary.json writes them.
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+}  // namespace
+
+nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
+                          const std::filesystem::path& folder) {
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json row = nlohmann::json::object();
+  row["point"] = i;
+  for (std::size_t k = 0; k < plan.keys().size(); ++k) {
+    row[plan.keys()[k]] = JsonOfLiteral(plan.values(i)[k]);
+  }
+  try {
+    const std::string text = plan.PointToml(i);
+    const std::string source = plan.file().string() + " (point " + std::to_string(i) + ")";
+    RunFile run =
+        LoadRunText(text, plan.problem(), source, plan.file().parent_path(), RunFileRegistry());
+    if (run.values.command != "solve") {
+      throw UsageError(plan.file().string() + ": [run] command = \"" + run.values.command +
+                       "\": a sweep solves each point (compare is not offered yet)");
+    }
+    const std::string cycle_spec = run.problem->CycleFor("");
+    const models::Cycle cycle = LoadCycle(cycle_spec);
+    dp::Options options = run.values.solver.ApplyTo(run.problem->DefaultOptions());
+    options.num_threads = threads;
+    options.progress = CheckSweep;  // a signal stops the point at its next stage
+    if (const std::string bad = options.Validate(); !bad.empty()) throw UsageError(bad);
+    const problems::GridSettings grids{run.values.state_points, run.values.input_points};
+    const dp::Problem dp_problem = BuildOrThrow(*run.problem, cycle, grids);
+    const dp::Solution solution = dp::Solve(dp_problem, options);
+    const problems::Summary s =
+        problems::SummarizeSolution(*run.problem, cycle, dp_problem, solution, grids);
+    row["status"] = s.StatusName();
+    row["message"] = s.message;
+    row["fuel_kg"] = Number(s.fuel_kg);
+    row["fuel_l_per_100km"] = Number(s.fuel_l_per_100km);
+    row["soc_corrected_fuel_kg"] = Number(s.soc_corrected_fuel_kg);
+    row["soc_corrected_fuel_l_per_100km"] = Number(s.soc_corrected_fuel_l_per_100km);
+    nlohmann::json final_state = nlohmann::json::object();
+    for (const auto& [name, value] : s.final_state) final_state[name] = Number(value);
+    row["final_state"] = final_state;
+    row["cost"] = Number(s.cost);
+    if (!folder.empty()) {
+      problems::WriteFileAtomically(folder / "summary.json", s.ToJson().dump(2) + "\n");
+      if (dp::HasTrajectory(solution.status)) {
+        problems::WriteFileAtomically(folder / "trajectory.csv",
+                                      problems::TrajectoryCsv(cycle, solution.trajectory));
+      }
+      problems::WriteFileAtomically(
+          folder / "run.toml",
+          ResolvedRunToml(run.values, *run.problem, cycle_spec, options, nullptr));
+    }
+  } catch (const Interrupted&) {
+    throw;  // the sweep's, not the point's
+  } catch (const std::exception& e) {
+    // A bad value, an unreadable map, an internal fault: this point's, the sweep goes on.
+    row["status"] = "error";
+    row["message"] = e.what();
+    for (const char* key : {"fuel_kg", "fuel_l_per_100km", "soc_corrected_fuel_kg",
+                            "soc_corrected_fuel_l_per_100km", "cost"}) {
+      row[key] = nullptr;
+    }
+    row["final_state"] = nlohmann::json::object();
+  }
+  row[kSweepTimingKey] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+}  // namespace dpem::cli
