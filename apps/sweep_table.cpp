@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -109,13 +110,21 @@ SweepJournal::~SweepJournal() {
 
 void SweepJournal::Append(const nlohmann::json& row) {
   const std::string line = row.dump() + "\n";
-  if (std::fputs(line.c_str(), stream_) < 0 || std::fflush(stream_) != 0 ||
-      ::fsync(::fileno(stream_)) != 0) {
+  // Flushed at once: a killed process loses nothing. Synced at most once a second: an fsync per
+  // point of a few milliseconds would halve the throughput, and a machine that fails loses at
+  // most a second of points.
+  if (std::fputs(line.c_str(), stream_) < 0 || std::fflush(stream_) != 0) {
     throw UsageError("cannot append to " + file_.string());
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (now - synced_ >= std::chrono::seconds(1)) {
+    if (::fsync(::fileno(stream_)) != 0) throw UsageError("cannot sync " + file_.string());
+    synced_ = now;
   }
 }
 
 void SweepJournal::Finish() {
+  if (stream_ != nullptr) ::fsync(::fileno(stream_));
   if (stream_ != nullptr) std::fclose(stream_);
   stream_ = nullptr;
   std::error_code ec;

@@ -1,12 +1,14 @@
 // A sweep's results on disk: the journal that makes it resumable, and the final table.
 //
 // OUT/journal.jsonl holds a header line (the sweep's fingerprint and size) and one line per
-// finished point, each flushed to disk as it completes, so that a sweep killed at any moment
-// keeps every point it finished; a torn last line is dropped on --resume. At the end the table
+// finished point, each flushed as it completes (and synced to disk at least once a second), so
+// that a sweep killed at any moment keeps every point it finished; a torn last line is dropped on
+// --resume. At the end the table
 // (OUT/table.csv and OUT/table.json, rows in point order) is written atomically and the journal
 // removed.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -39,6 +41,7 @@ class SweepJournal {
  private:
   std::filesystem::path file_;
   std::FILE* stream_ = nullptr;
+  std::chrono::steady_clock::time_point synced_{};
   std::vector<nlohmann::json> rows_;
   int64_t resumed_ = 0;
 };
