@@ -83,8 +83,8 @@ void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
     std::fprintf(quiet ? stderr : stdout, "%s\n", plot_line.c_str());
 }
 
-// The built-in controllers, and the stochastic DP trained on --train-cycles when SuiteSparse was
-// found.
+}  // namespace
+
 ctl::ControllerRegistry CompareRegistry(const std::string& train_cycles) {
 #ifdef DPEM_HAVE_SDP
   std::vector<models::Cycle> training;
@@ -99,8 +99,6 @@ ctl::ControllerRegistry CompareRegistry(const std::string& train_cycles) {
   return ctl::BuiltinControllers();
 #endif
 }
-
-}  // namespace
 
 int RunCompare(const CompareFlags& flags) {
   const SolveFlags& f = flags.solve;

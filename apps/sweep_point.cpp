@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "cli.hpp"
+#include "commands.hpp"
+#include "dpem/controllers/compare.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
@@ -30,6 +32,60 @@ nlohmann::json JsonOfLiteral(const std::string& literal) {
 // NaN and infinities as null, as summary.json writes them.
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
+double Elapsed(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A summary's figures in the row: status, message, fuel, final state, cost.
+void SetFigures(const problems::Summary& s, nlohmann::json* row) {
+  nlohmann::json& r = *row;
+  r["status"] = s.StatusName();
+  r["message"] = s.message;
+  r["fuel_kg"] = Number(s.fuel_kg);
+  r["fuel_l_per_100km"] = Number(s.fuel_l_per_100km);
+  r["soc_corrected_fuel_kg"] = Number(s.soc_corrected_fuel_kg);
+  r["soc_corrected_fuel_l_per_100km"] = Number(s.soc_corrected_fuel_l_per_100km);
+  nlohmann::json final_state = nlohmann::json::object();
+  for (const auto& [name, value] : s.final_state) final_state[name] = Number(value);
+  r["final_state"] = final_state;
+  r["cost"] = Number(s.cost);
+}
+
+// [run] command = "compare": DP's figures as a solve's, and each controller's under
+// "controllers" (status, SOC-corrected fuel, gap to DP), as `dpem compare` computes them.
+void Compared(RunFile& run, const models::Cycle& cycle, const dp::Problem& dp_problem,
+              const dp::Options& options, nlohmann::json* row) {
+  namespace ctl = controllers;
+  const ctl::ControllerRegistry registry = CompareRegistry(run.values.train_cycles);
+  const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(*run.problem, dp_problem);
+  std::vector<std::string> names = ctl::SplitNames(run.values.controllers);
+  if (names.empty()) names = registry.NamesFor(offered);
+  if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
+    throw UsageError("[run] controllers: " + bad);
+  }
+  ctl::ControllerContext context =
+      ctl::MakeContext(*run.problem, cycle, dp_problem, options, run.settings);
+  context.check_interrupt = [] { ThrowIfInterrupted("the shooting of a controller's factor"); };
+  ctl::CompareOptions compare_options;
+  compare_options.soc_valuation =
+      run.values.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp;
+  const ctl::Comparison comparison = ctl::Compare(context, names, registry, compare_options);
+  nlohmann::json controllers = nlohmann::json::object();
+  for (const ctl::ComparedController& c : comparison.controllers) {
+    if (c.name == "dp") {
+      SetFigures(c.summary, row);
+      continue;
+    }
+    controllers[c.name] = {
+        {"status", c.summary.StatusName()},
+        {"soc_corrected_fuel_kg", Number(c.summary.soc_corrected_fuel_kg)},
+        {"soc_corrected_fuel_l_per_100km", Number(c.summary.soc_corrected_fuel_l_per_100km)},
+        {"corrected_cost", Number(c.summary.corrected_cost)},
+        {"gap_to_dp_percent", Number(c.gap_to_dp_percent)}};
+  }
+  (*row)["controllers"] = controllers;
+}
+
 }  // namespace
 
 nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
@@ -45,10 +101,6 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
     const std::string source = plan.file().string() + " (point " + std::to_string(i) + ")";
     RunFile run =
         LoadRunText(text, plan.problem(), source, plan.file().parent_path(), RunFileRegistry());
-    if (run.values.command != "solve") {
-      throw UsageError(plan.file().string() + ": [run] command = \"" + run.values.command +
-                       "\": a sweep solves each point (compare is not offered yet)");
-    }
     const std::string cycle_spec = run.problem->CycleFor("");
     const models::Cycle cycle = LoadCycle(cycle_spec);
     dp::Options options = run.values.solver.ApplyTo(run.problem->DefaultOptions());
@@ -57,19 +109,15 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
     if (const std::string bad = options.Validate(); !bad.empty()) throw UsageError(bad);
     const problems::GridSettings grids{run.values.state_points, run.values.input_points};
     const dp::Problem dp_problem = BuildOrThrow(*run.problem, cycle, grids);
+    if (run.values.command == "compare") {
+      Compared(run, cycle, dp_problem, options, &row);
+      row[kSweepTimingKey] = Elapsed(start);
+      return row;
+    }
     const dp::Solution solution = dp::Solve(dp_problem, options);
     const problems::Summary s =
         problems::SummarizeSolution(*run.problem, cycle, dp_problem, solution, grids);
-    row["status"] = s.StatusName();
-    row["message"] = s.message;
-    row["fuel_kg"] = Number(s.fuel_kg);
-    row["fuel_l_per_100km"] = Number(s.fuel_l_per_100km);
-    row["soc_corrected_fuel_kg"] = Number(s.soc_corrected_fuel_kg);
-    row["soc_corrected_fuel_l_per_100km"] = Number(s.soc_corrected_fuel_l_per_100km);
-    nlohmann::json final_state = nlohmann::json::object();
-    for (const auto& [name, value] : s.final_state) final_state[name] = Number(value);
-    row["final_state"] = final_state;
-    row["cost"] = Number(s.cost);
+    SetFigures(s, &row);
     if (!folder.empty()) {
       problems::WriteFileAtomically(folder / "summary.json", s.ToJson().dump(2) + "\n");
       if (dp::HasTrajectory(solution.status)) {
@@ -92,8 +140,7 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
     }
     row["final_state"] = nlohmann::json::object();
   }
-  row[kSweepTimingKey] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row[kSweepTimingKey] = Elapsed(start);
   return row;
 }
 

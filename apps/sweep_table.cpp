@@ -139,6 +139,15 @@ std::string SweepTableCsv(const SweepPlan& plan, const std::vector<nlohmann::jso
       if (std::find(states.begin(), states.end(), name) == states.end()) states.push_back(name);
     }
   }
+  std::vector<std::string> controllers;  // a comparison's controllers, in order of appearance
+  for (const nlohmann::json& row : rows) {
+    if (!row.contains("controllers")) continue;
+    for (const auto& [name, value] : row["controllers"].items()) {
+      if (std::find(controllers.begin(), controllers.end(), name) == controllers.end()) {
+        controllers.push_back(name);
+      }
+    }
+  }
   const char* const fuel[] = {"fuel_kg", "fuel_l_per_100km", "soc_corrected_fuel_kg",
                               "soc_corrected_fuel_l_per_100km"};
   std::ostringstream s;
@@ -147,7 +156,12 @@ std::string SweepTableCsv(const SweepPlan& plan, const std::vector<nlohmann::jso
   s << ",status";
   for (const char* f : fuel) s << "," << f;
   for (const std::string& n : states) s << ",final." << n;
-  s << ",cost," << kSweepTimingKey << ",message\n";
+  s << ",cost";
+  for (const std::string& c : controllers) {
+    s << "," << c << ".status," << c << ".soc_corrected_fuel_l_per_100km," << c
+      << ".gap_to_dp_percent";
+  }
+  s << "," << kSweepTimingKey << ",message\n";
   for (const nlohmann::json& row : rows) {
     s << row.value("point", int64_t{-1});
     for (const std::string& k : plan.keys()) s << "," << Cell(row.value(k, nlohmann::json()));
@@ -156,6 +170,13 @@ std::string SweepTableCsv(const SweepPlan& plan, const std::vector<nlohmann::jso
     const nlohmann::json final_state = row.value("final_state", nlohmann::json::object());
     for (const std::string& n : states) s << "," << Cell(final_state.value(n, nlohmann::json()));
     s << "," << Cell(row.value("cost", nlohmann::json()));
+    const nlohmann::json compared = row.value("controllers", nlohmann::json::object());
+    for (const std::string& c : controllers) {
+      const nlohmann::json one = compared.value(c, nlohmann::json::object());
+      for (const char* key : {"status", "soc_corrected_fuel_l_per_100km", "gap_to_dp_percent"}) {
+        s << "," << Cell(one.value(key, nlohmann::json()));
+      }
+    }
     s << "," << Cell(row.value(kSweepTimingKey, nlohmann::json()));
     s << "," << Cell(row.value("message", nlohmann::json())) << "\n";
   }

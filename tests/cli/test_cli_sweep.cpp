@@ -102,6 +102,43 @@ capacity_ah = 6
   EXPECT_EQ(SteadyRows(one), SteadyRows(out));
 }
 
+TEST_F(Sweep, AComparisonPerPointIsWhatDpemCompareGives) {
+  const std::string head = R"(cycle = "ece15"
+[run]
+problem = "parallel"
+command = "compare"
+controllers = "dp,ecms"
+[grid]
+state_points = 26
+input_points = 11
+)";
+  const fs::path file =
+      Write("compare.toml", head + "[sweep]\n\"gearbox.final_drive\" = [0.9, 1.1]\n");
+  const fs::path out = dir_ / "out";
+  const auto r = Dpem("sweep " + file.string() + " --out " + out.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json rows = nlohmann::json::parse(Read(out / "table.json"))["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  const fs::path run = Write("point1.toml", head + "[gearbox]\nfinal_drive = 1.1\n");
+  const fs::path single = dir_ / "single";
+  ASSERT_EQ(Dpem("run " + run.string() + " --no-plots -q --out " + single.string()).exit_code, 0);
+  const nlohmann::json s = nlohmann::json::parse(Read(single / "summary.json"));
+  for (const nlohmann::json& c : s["controllers"]) {
+    if (c["name"] == "dp") {
+      EXPECT_EQ(rows[1]["soc_corrected_fuel_kg"].get<double>(),
+                c["soc_corrected_fuel_kg"].get<double>());
+    } else {
+      ASSERT_EQ(c["name"], "ecms");
+      const nlohmann::json& e = rows[1]["controllers"]["ecms"];
+      EXPECT_EQ(e["status"], "completed");
+      EXPECT_EQ(e["soc_corrected_fuel_kg"].get<double>(), c["soc_corrected_fuel_kg"].get<double>());
+      EXPECT_EQ(e["gap_to_dp_percent"].get<double>(), c["gap_to_dp_percent"].get<double>());
+    }
+  }
+  EXPECT_NE(Read(out / "table.csv").find(",ecms.status,ecms.soc_corrected_fuel_l_per_100km,"),
+            std::string::npos);
+}
+
 TEST_F(Sweep, AFailingPointIsARowAndTheSweepGoesOn) {
   const fs::path file = Write("bad.toml", std::string(kBase) + R"([sweep]
 battery.capacity_ah = [6, -1]
@@ -137,7 +174,7 @@ battery.capacity_ah = {from = 4.0, to = 9.0, step = 0.5}
   const std::string kill =
       "sh -c '" + std::string(DPEM_BINARY) + " sweep " + file.string() + " --jobs 1 -q --out " +
       out.string() + " & pid=$!; while kill -0 $pid 2>/dev/null && [ \"$(cat " + journal.string() +
-      " 2>/dev/null | wc -l)\" -lt 3 ]; do sleep 0.01; done; kill -9 $pid; wait $pid'";
+      " 2>/dev/null | wc -l)\" -lt 3 ]; do sleep 0.01; done; kill -9 $pid; wait $pid' 2>/dev/null";
   ASSERT_NE(std::system(kill.c_str()), -1);
   ASSERT_TRUE(fs::exists(journal));
   ASSERT_FALSE(fs::exists(out / "table.csv"));
