@@ -7,6 +7,17 @@ find_package(Matio 1.5 REQUIRED)
 # absent file skip with a message. DPEM_DATA_DIR in the environment overrides this default.
 set(DPEM_TEST_DATA_DIR "${DPEM_DEFAULT_DATA_DIR}")
 
+# In a sanitizer build (the asan preset sets this OFF) the tests' own code may go uninstrumented:
+# the libraries and the dpem binary they exercise keep -fsanitize of CMAKE_CXX_FLAGS, and the link
+# keeps the runtime, but the test files (gtest, Eigen and the reference computations, two thirds
+# of the build) compile in half the time, which keeps CI within its budget.
+option(DPEM_INSTRUMENT_TESTS "Compile the tests' own code with the sanitizers of CMAKE_CXX_FLAGS" ON)
+function(dpem_test_code target)
+  if(NOT DPEM_INSTRUMENT_TESTS)
+    target_compile_options(${target} PRIVATE -fno-sanitize=all)
+  endif()
+endfunction()
+
 # dpem_add_test_folder(folder libs...): one gtest executable per folder of tests.
 function(dpem_add_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
@@ -20,6 +31,7 @@ function(dpem_add_test_folder folder)
   target_compile_definitions(${target}_objects PRIVATE DPEM_TEST_DATA_DIR="${DPEM_TEST_DATA_DIR}")
   target_include_directories(${target}_objects PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   dpem_configure_target(${target}_objects PRECOMPILE <gtest/gtest.h> <gmock/gmock.h>)
+  dpem_test_code(${target}_objects)
   add_executable(${target} $<TARGET_OBJECTS:${target}_objects>)
   target_link_libraries(${target} PRIVATE ${target}_objects)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)

@@ -11,4 +11,5 @@ target_compile_definitions(dpem_tests_robustness PRIVATE DPEM_BINARY="$<TARGET_F
 add_dependencies(dpem_tests_robustness dpem)
 dpem_configure_target(dpem_tests_robustness NO_EIGEN
                       PRECOMPILE <gtest/gtest.h> <nlohmann/json.hpp>)
+dpem_test_code(dpem_tests_robustness)
 gtest_discover_tests(dpem_tests_robustness DISCOVERY_TIMEOUT 60)
