@@ -160,7 +160,8 @@ void AddSweepFlags(CLI::App* cmd, dpem::cli::SweepFlags& f) {
 }
 
 constexpr const char* kFooter = R"(Exit codes:
-  0  optimal (solve), every controller completed (compare), converged (sdp)
+  0  optimal (solve), every controller completed (compare), converged (sdp), every point
+     has its row (sweep: a point that failed is a row with its status)
   1  internal error; sdp: the solve did not converge
   2  bad input: a flag, a file or a parameter (the message names it)
   3  infeasible, or the final state constraint violated, or a controller stopped
