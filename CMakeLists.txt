@@ -23,6 +23,14 @@ set(DPEM_DEFAULT_DATA_DIR "${dpem_data_dir_guess}" CACHE PATH
 # Off as a subproject: a parent's own flags may not match what the header was compiled with.
 option(DPEM_PRECOMPILED_HEADERS "Precompile Eigen and the standard library once per target" ${PROJECT_IS_TOP_LEVEL})
 option(DPEM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; the fuzz preset)" OFF)
+# The Octave front end (octave/: dpm() on dpem's solver): AUTO builds it when mkoctfile is found.
+if(PROJECT_IS_TOP_LEVEL)
+  set(dpem_octave_default AUTO)
+else()
+  set(dpem_octave_default OFF)
+endif()
+set(DPEM_WITH_OCTAVE ${dpem_octave_default} CACHE STRING "Build the Octave front end: AUTO (when mkoctfile is found), ON or OFF")
+set_property(CACHE DPEM_WITH_OCTAVE PROPERTY STRINGS AUTO ON OFF)
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -53,6 +61,11 @@ if(DPEM_BUILD_CLI)
   add_subdirectory(apps)
 endif()
 add_subdirectory(python)
+if(NOT DPEM_WITH_OCTAVE STREQUAL "OFF")
+  add_subdirectory(octave)
+else()
+  message(STATUS "dpem: the Octave front end is off (DPEM_WITH_OCTAVE=OFF)")
+endif()
 
 if(DPEM_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -1,0 +1,40 @@
+// DPM's options struct, mapped onto dp::Options; and the struct dpm() returns.
+#pragma once
+
+#include <octave/oct.h>
+#include <octave/ov-struct.h>
+
+#include <optional>
+#include <string>
+
+#include "dpem/dp/options.hpp"
+
+namespace dpem::dpm {
+
+struct DpmOptions {
+  dp::Options solver;
+  bool waitbar = false;
+  bool verbose = true;
+  bool warnings = true;
+  bool save_map = true;
+  // One character per input, 'c' continuous or 'd' discrete; empty: all continuous.
+  std::string input_type;
+  // gN{1}: the cost at the final time, one value per state node (empty when not given).
+  NDArray terminal_cost;
+  bool has_terminal_cost = false;
+  // DPM's Tol is a state difference; dpem's line_tolerance a fraction of the grid's span, so it
+  // is converted once the grid is known.
+  std::optional<double> line_tolerance_absolute;
+  // (x, u) pairs per model call; 0 calls the model once per stage over all pairs, as DPM does.
+  int64_t block_pairs = 0;
+};
+
+// The options as DPM's dpm() returns them (Waitbar, Verbose, Warnings, SaveMap, MyInf, Minimize,
+// BoundaryMethod), DPM's defaults.
+octave_scalar_map DefaultOptions();
+
+// Reads DPM's options (absent fields take DPM's defaults); an option that is not supported is an
+// error naming it.
+DpmOptions ParseOptions(const octave_value& options);
+
+}  // namespace dpem::dpm

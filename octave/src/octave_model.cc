@@ -1,0 +1,219 @@
+#include "octave_model.hpp"
+
+#include <octave/interpreter.h>
+#include <octave/ov-struct.h>
+#include <octave/parse.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "dpm_error.hpp"
+
+namespace dpem::dpm {
+
+namespace {
+
+ColumnVector Column(const double* data, int64_t n) {
+  ColumnVector v(static_cast<octave_idx_type>(n));
+  std::copy_n(data, n, v.fortran_vec());
+  return v;
+}
+
+// One output array of the model: real, with one value per pair or one for all.
+NDArray OutputArray(const octave_value& v, const std::string& what, int64_t n,
+                    const std::string& where) {
+  if (!(v.isnumeric() || v.islogical())) {
+    throw DpmError(where + ": the model returned " + what + " as a " + v.class_name() +
+                   ", expected a real array");
+  }
+  if (v.iscomplex()) {
+    throw DpmError(where + ": the model returned " + what +
+                   " complex (a sqrt or log of a negative number?); mark such pairs in I instead");
+  }
+  if (v.numel() != n && v.numel() != 1) {
+    throw DpmError(where + ": the model returned " + what + " with " + std::to_string(v.numel()) +
+                   " elements, expected " + std::to_string(n) + " (one per (x, u) pair) or 1");
+  }
+  return v.array_value();
+}
+
+void Store(const NDArray& a, int64_t n, double* out) {
+  if (a.numel() == 1) {
+    std::fill_n(out, n, a(0));
+  } else {
+    std::copy_n(a.data(), n, out);
+  }
+}
+
+}  // namespace
+
+OctaveModel::OctaveModel(octave_value function, octave_value parameters, int num_states,
+                         int num_inputs, int num_stages)
+    : function_(std::move(function)),
+      parameters_(std::move(parameters)),
+      num_states_(num_states),
+      num_inputs_(num_inputs),
+      num_stages_(num_stages) {}
+
+std::string OctaveModel::Where(const dp::Stage& stage) const {
+  return "stage " + std::to_string(stage.k + 1) + " (of " + std::to_string(num_stages_) + ")";
+}
+
+octave_value_list OctaveModel::Call(const dp::Stage& stage, int64_t n, const double* const* x,
+                                    const double* const* u, int outputs) const {
+  Cell xs(1, num_states_), us(1, num_inputs_), ws(1, stage.num_exogenous);
+  for (int i = 0; i < num_states_; ++i) xs(i) = Column(x[i], n);
+  for (int j = 0; j < num_inputs_; ++j) us(j) = Column(u[j], n);
+  for (int i = 0; i < stage.num_exogenous; ++i) ws(i) = stage.w[i];
+  octave_scalar_map inp;
+  inp.assign("X", xs);
+  inp.assign("U", us);
+  inp.assign("W", ws);
+  inp.assign("Ts", stage.h);
+  octave_value_list args;
+  args(0) = inp;
+  args(1) = parameters_;
+  const auto start = std::chrono::steady_clock::now();
+  octave_value_list out;
+  try {
+    out = octave::feval(function_, args, outputs);
+  } catch (const octave::execution_exception& e) {
+    // The interpreter is left ready for the next command; the error is raised again at the
+    // oct-file's boundary, once the solver has unwound.
+    if (octave::interpreter* interp = octave::interpreter::the_interpreter()) {
+      interp->recover_from_exception();
+    }
+    throw DpmError(Where(stage) + ": the model failed: " + e.message());
+  }
+  statistics_.seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  statistics_.calls += 1;
+  statistics_.pairs += n;
+  if (out.length() < std::min(outputs, 2)) {
+    throw DpmError(Where(stage) + ": the model returned " + std::to_string(out.length()) +
+                   " outputs, expected [X, C, I, out]");
+  }
+  return out;
+}
+
+void OctaveModel::Probe(const dp::Problem& problem) {
+  // How many outputs the function declares (-1: varargout), to ask for no more.
+  int declared = -1;
+  try {
+    const octave_value_list n = octave::feval("nargout", octave_value_list(function_), 1);
+    if (n.length() > 0) declared = n(0).int_value();
+  } catch (const octave::execution_exception&) {
+    if (octave::interpreter* interp = octave::interpreter::the_interpreter()) {
+      interp->recover_from_exception();
+    }
+    // Builtins and some handles have no declared count; ask for all four.
+  }
+  outputs_ = declared < 0 ? 4 : std::min(declared, 4);
+  if (outputs_ < 2) {
+    throw DpmError("model: declares " + std::to_string(declared) +
+                   " outputs, expected at least [X, C] (DPM's [X, C, I, out])");
+  }
+  const dp::Stage stage = problem.StageAt(0);
+  std::vector<double> x(problem.initial_state.data(),
+                        problem.initial_state.data() + problem.initial_state.size());
+  std::vector<double> u(static_cast<std::size_t>(num_inputs_));
+  for (int j = 0; j < num_inputs_; ++j)
+    u[static_cast<std::size_t>(j)] = problem.inputs.input(j).values.lo();
+  std::vector<const double*> xp, up;
+  for (double& v : x) xp.push_back(&v);
+  for (double& v : u) up.push_back(&v);
+  const octave_value_list out = Call(stage, 1, xp.data(), up.data(), outputs_);
+  signals_.clear();
+  if (outputs_ < 4 || out.length() < 4 || out(3).isempty()) return;
+  const std::string where = Where(stage) + ", the first call";
+  if (!out(3).isstruct() || out(3).numel() != 1) {
+    throw DpmError(where + ": the model's fourth output (the signals) is a " + out(3).class_name() +
+                   ", expected a scalar struct");
+  }
+  const octave_scalar_map s = out(3).scalar_map_value();
+  const string_vector fields = s.fieldnames();
+  for (octave_idx_type f = 0; f < fields.numel(); ++f) {
+    const std::string name = fields(f);
+    // X, C and I are the result's own fields (DPM's out.X, out.C, out.I).
+    if (name == "X" || name == "C" || name == "I") continue;
+    const octave_value v = s.getfield(name);
+    if (v.iscell()) {
+      const Cell c = v.cell_value();
+      for (octave_idx_type i = 0; i < c.numel(); ++i)
+        signals_.push_back({name, static_cast<int>(i)});
+    } else if (v.isnumeric() || v.islogical()) {
+      signals_.push_back({name, -1});
+    } else {
+      throw DpmError(where + ": the model's signal out." + name + " is a " + v.class_name() +
+                     ", expected a real array or a cell of them");
+    }
+  }
+}
+
+std::vector<std::string> OctaveModel::signal_names() const {
+  std::vector<std::string> names;
+  for (const SignalSource& s : signals_) {
+    names.push_back(s.index < 0 ? s.field : s.field + "{" + std::to_string(s.index + 1) + "}");
+  }
+  names.push_back("I");
+  return names;
+}
+
+void OctaveModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const {
+  const int64_t n = pairs.size;
+  const bool signals = pairs.signals != nullptr;
+  // The backward sweep needs no signals, so the fourth output is not asked for there.
+  const int outputs = signals ? outputs_ : std::min(outputs_, 3);
+  const octave_value_list out = Call(stage, n, pairs.x, pairs.u, outputs);
+  const std::string where = Where(stage);
+
+  if (!out(0).iscell() || out(0).numel() != num_states_) {
+    throw DpmError(where + ": the model returned X as a " + out(0).class_name() + " with " +
+                   std::to_string(out(0).numel()) + " entries, expected a cell of " +
+                   std::to_string(num_states_) + " (one per state)");
+  }
+  const Cell xs = out(0).cell_value();
+  for (int i = 0; i < num_states_; ++i) {
+    Store(OutputArray(xs(i), "X{" + std::to_string(i + 1) + "}", n, where), n, pairs.x_next[i]);
+  }
+  if (!out(1).iscell() || out(1).numel() < 1) {
+    throw DpmError(where + ": the model returned C as a " + out(1).class_name() +
+                   ", expected a cell {cost}");
+  }
+  Store(OutputArray(out(1).cell_value()(0), "C{1}", n, where), n, pairs.cost);
+  const int mask = static_cast<int>(signals_.size());  // the signal "I"
+  if (outputs >= 3 && out.length() >= 3) {
+    const NDArray infeasible = OutputArray(out(2), "I", n, where);
+    const bool one = infeasible.numel() == 1;
+    for (int64_t p = 0; p < n; ++p) {
+      const double v = infeasible(one ? 0 : static_cast<octave_idx_type>(p));
+      if (v != 0.0) pairs.feasible[p] = 0;
+      if (signals) pairs.signals[mask][p] = v != 0.0 ? 1.0 : 0.0;
+    }
+  } else if (signals) {
+    std::fill_n(pairs.signals[mask], n, 0.0);
+  }
+  if (!signals) return;
+  if (signals_.empty()) return;
+  if (out.length() < 4 || !out(3).isstruct() || out(3).numel() != 1) {
+    throw DpmError(where + ": the model's fourth output (the signals) is missing or not a struct");
+  }
+  const octave_scalar_map s = out(3).scalar_map_value();
+  for (std::size_t k = 0; k < signals_.size(); ++k) {
+    const SignalSource& src = signals_[k];
+    const std::string name =
+        "out." + src.field + (src.index < 0 ? "" : "{" + std::to_string(src.index + 1) + "}");
+    if (!s.isfield(src.field)) throw DpmError(where + ": the model returned no signal " + name);
+    octave_value v = s.getfield(src.field);
+    if (src.index >= 0) {
+      if (!v.iscell() || v.numel() <= src.index) {
+        throw DpmError(where + ": the model's signal " + name + " is missing");
+      }
+      v = v.cell_value()(src.index);
+    }
+    Store(OutputArray(v, name, n, where), n, pairs.signals[k]);
+  }
+}
+
+}  // namespace dpem::dpm

@@ -1,0 +1,71 @@
+// A dp::Model whose dynamics are an Octave function with DPM's calling convention:
+//
+//   [X, C, I, out] = model(inp, par)
+//
+// inp.X{i} and inp.U{j} are column vectors with one entry per (x, u) pair, inp.W{i} the stage's
+// exogenous values, inp.Ts the step; X{i} are the next states, C{1} the stage costs, I the
+// infeasibility mask (nonzero: infeasible) and out a struct of signals. The function is called once
+// per stage over all the stage's pairs (or blocks of them), from the calling thread only: the
+// solver runs with one thread, since Octave's interpreter is not thread-safe.
+#pragma once
+
+#include <octave/oct.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dpem/dp/model.hpp"
+#include "dpem/dp/problem.hpp"
+
+namespace dpem::dpm {
+
+// Where the model spends the time of a solve, for the share of Octave in it.
+struct ModelStatistics {
+  int64_t calls = 0;
+  int64_t pairs = 0;
+  double seconds = 0.0;  // inside the Octave function (the call itself)
+};
+
+class OctaveModel final : public dp::Model {
+ public:
+  OctaveModel(octave_value function, octave_value parameters, int num_states, int num_inputs,
+              int num_stages);
+
+  // Calls the model once, at stage 1 with x0 and the inputs' lower grid limits, to learn how many
+  // outputs it has and which signals its fourth output holds (DPM calls its model before the
+  // solve for the same reason). Errors name what is wrong.
+  void Probe(const dp::Problem& problem);
+
+  int num_states() const override { return num_states_; }
+  int num_inputs() const override { return num_inputs_; }
+  // The model's signals (a cell field F as F{1}, F{2}, ...), and last "I", the model's own
+  // infeasibility mask, so that the result can give it stage by stage as DPM's out.I.
+  std::vector<std::string> signal_names() const override;
+  void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;
+
+  // The fields of the fourth output, in signal order: a numeric field (index -1) or entry
+  // `index` of a cell field.
+  struct SignalSource {
+    std::string field;
+    int index = -1;
+  };
+  const std::vector<SignalSource>& signal_sources() const { return signals_; }
+  const ModelStatistics& statistics() const { return statistics_; }
+
+ private:
+  octave_value_list Call(const dp::Stage& stage, int64_t n, const double* const* x,
+                         const double* const* u, int outputs) const;
+  std::string Where(const dp::Stage& stage) const;
+
+  octave_value function_;
+  octave_value parameters_;
+  int num_states_;
+  int num_inputs_;
+  int num_stages_;
+  int outputs_ = 4;  // how many of [X, C, I, out] the function returns
+  std::vector<SignalSource> signals_;
+  mutable ModelStatistics statistics_;
+};
+
+}  // namespace dpem::dpm
