@@ -83,6 +83,10 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/robustness/CMakeLists.txt" AND TARGET dpe
 endif()
 # dpem as another project's dependency: the installed package and add_subdirectory.
 add_subdirectory(package)
+# The Octave front end's tests (octave/, when it is built).
+if(DPEM_OCTAVE_BUILT)
+  add_subdirectory(octave)
+endif()
 # The Python bindings' tests (python/tests, run by pytest) and their C++ references.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt")
   add_subdirectory(python)

@@ -84,7 +84,7 @@ DpmOptions ParseOptions(const octave_value& value) {
   if (has("MyInf")) s.infeasible_cost = Scalar(get("MyInf"), name("MyInf"), true);
   if (!(s.infeasible_cost > 0.0)) {
     throw DpmError("options.MyInf: expected a positive number (or inf), got " +
-                   std::to_string(s.infeasible_cost));
+                   Number(s.infeasible_cost));
   }
   if (has("Waitbar")) d.waitbar = Switch(get("Waitbar"), name("Waitbar"));
   if (has("HideWaitbar")) d.waitbar = !Switch(get("HideWaitbar"), name("HideWaitbar"));
@@ -137,7 +137,7 @@ DpmOptions ParseOptions(const octave_value& value) {
   if (has("ExactFinalStages")) {
     const double v = Scalar(get("ExactFinalStages"), name("ExactFinalStages"));
     if (v < 0 || v > 3 || v != std::floor(v)) {
-      throw DpmError("options.ExactFinalStages: expected 0, 1, 2 or 3, got " + std::to_string(v));
+      throw DpmError("options.ExactFinalStages: expected 0, 1, 2 or 3, got " + Number(v));
     }
     s.exact_final_stages = static_cast<int>(v);
   }

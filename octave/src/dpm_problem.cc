@@ -109,9 +109,9 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
     p.initial_state(i) = Scalar(x0(i), Entry("grd.X0", i));
     const dp::Axis& a = p.grid.axis(i);
     if (p.initial_state(i) < a.lo() || p.initial_state(i) > a.hi()) {
-      throw DpmError(Entry("grd.X0", i) + ": " + std::to_string(p.initial_state(i)) +
-                     " lies outside the grid " + Entry("grd.Xn", i) + " [" +
-                     std::to_string(a.lo()) + ", " + std::to_string(a.hi()) + "]");
+      throw DpmError(Entry("grd.X0", i) + ": " + Number(p.initial_state(i)) +
+                     " lies outside the grid " + Entry("grd.Xn", i) + " [" + Number(a.lo()) + ", " +
+                     Number(a.hi()) + "]");
     }
   }
 

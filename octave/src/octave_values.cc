@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "dpm_error.hpp"
 
@@ -18,6 +19,12 @@ NDArray RealArray(const octave_value& value, const std::string& name) {
 }
 
 }  // namespace
+
+std::string Number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 octave_scalar_map Struct(const octave_value& value, const std::string& name) {
   if (!value.isstruct() || value.numel() != 1) {
@@ -49,7 +56,7 @@ double Scalar(const octave_value& value, const std::string& name, bool allow_inf
   }
   const double v = a(0);
   if (std::isnan(v) || (!allow_inf && std::isinf(v))) {
-    throw DpmError(name + ": expected a finite number, got " + std::to_string(v));
+    throw DpmError(name + ": expected a finite number, got " + Number(v));
   }
   return v;
 }
@@ -57,7 +64,7 @@ double Scalar(const octave_value& value, const std::string& name, bool allow_inf
 int Count(const octave_value& value, const std::string& name) {
   const double v = Scalar(value, name);
   if (v < 1 || v != std::floor(v) || v > 1e9) {
-    throw DpmError(name + ": expected a positive integer, got " + std::to_string(v));
+    throw DpmError(name + ": expected a positive integer, got " + Number(v));
   }
   return static_cast<int>(v);
 }

@@ -26,6 +26,8 @@ std::vector<double> Vector(const octave_value& value, const std::string& name, i
 bool Switch(const octave_value& value, const std::string& name);
 // A string.
 std::string Text(const octave_value& value, const std::string& name);
+// A number as a message shows it: 2.5, 1e-08, inf (std::to_string gives 2.500000).
+std::string Number(double v);
 // Errors naming the first field of `s` that is not in `known` ("grd.Nxx: unknown field").
 void RejectUnknownFields(const octave_scalar_map& s, const std::string& name,
                          const std::vector<std::string>& known,
