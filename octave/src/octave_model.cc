@@ -14,10 +14,13 @@ namespace dpem::dpm {
 
 namespace {
 
-ColumnVector Column(const double* data, int64_t n) {
-  ColumnVector v(static_cast<octave_idx_type>(n));
-  std::copy_n(data, n, v.fortran_vec());
-  return v;
+// The pairs as an array of `rows` x n / rows: one column per state of the set when the pairs are
+// its groups (the inputs running down each column), so that a model can compute what depends on
+// the inputs only once, on the first column, and let Octave broadcast it.
+Matrix Pairs(const double* data, int64_t n, int64_t rows) {
+  Matrix m(static_cast<octave_idx_type>(rows), static_cast<octave_idx_type>(n / rows));
+  std::copy_n(data, n, m.fortran_vec());
+  return m;
 }
 
 // One output array of the model: real, with one value per pair or one for all.
@@ -60,11 +63,12 @@ std::string OctaveModel::Where(const dp::Stage& stage) const {
   return "stage " + std::to_string(stage.k + 1) + " (of " + std::to_string(num_stages_) + ")";
 }
 
-octave_value_list OctaveModel::Call(const dp::Stage& stage, int64_t n, const double* const* x,
-                                    const double* const* u, int outputs) const {
+octave_value_list OctaveModel::Call(const dp::Stage& stage, int64_t n, int64_t rows,
+                                    const double* const* x, const double* const* u,
+                                    int outputs) const {
   Cell xs(1, num_states_), us(1, num_inputs_), ws(1, stage.num_exogenous);
-  for (int i = 0; i < num_states_; ++i) xs(i) = Column(x[i], n);
-  for (int j = 0; j < num_inputs_; ++j) us(j) = Column(u[j], n);
+  for (int i = 0; i < num_states_; ++i) xs(i) = Pairs(x[i], n, rows);
+  for (int j = 0; j < num_inputs_; ++j) us(j) = Pairs(u[j], n, rows);
   for (int i = 0; i < stage.num_exogenous; ++i) ws(i) = stage.w[i];
   octave_scalar_map inp;
   inp.assign("X", xs);
@@ -123,7 +127,7 @@ void OctaveModel::Probe(const dp::Problem& problem) {
   std::vector<const double*> xp, up;
   for (double& v : x) xp.push_back(&v);
   for (double& v : u) up.push_back(&v);
-  const octave_value_list out = Call(stage, 1, xp.data(), up.data(), outputs_);
+  const octave_value_list out = Call(stage, 1, 1, xp.data(), up.data(), outputs_);
   signals_.clear();
   if (outputs_ < 4 || out.length() < 4 || out(3).isempty()) return;
   const std::string where = Where(stage) + ", the first call";
@@ -165,7 +169,9 @@ void OctaveModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) con
   const bool signals = pairs.signals != nullptr;
   // The backward sweep needs no signals, so the fourth output is not asked for there.
   const int outputs = signals ? outputs_ : std::min(outputs_, 3);
-  const octave_value_list out = Call(stage, n, pairs.x, pairs.u, outputs);
+  const bool groups = pairs.num_set_inputs > 0 && pairs.num_set_inputs * pairs.num_set_states == n;
+  const octave_value_list out =
+      Call(stage, n, groups ? pairs.num_set_inputs : n, pairs.x, pairs.u, outputs);
   const std::string where = Where(stage);
 
   if (!out(0).iscell() || out(0).numel() != num_states_) {

@@ -2,9 +2,12 @@
 //
 //   [X, C, I, out] = model(inp, par)
 //
-// inp.X{i} and inp.U{j} are column vectors with one entry per (x, u) pair, inp.W{i} the stage's
+// inp.X{i} and inp.U{j} hold one entry per (x, u) pair, inp.W{i} the stage's
 // exogenous values, inp.Ts the step; X{i} are the next states, C{1} the stage costs, I the
-// infeasibility mask (nonzero: infeasible) and out a struct of signals. The function is called once
+// infeasibility mask (nonzero: infeasible) and out a struct of signals, each with one entry per
+// pair in any shape (or one for all). The pairs come as arrays of one column per state of the set
+// and one row per input combination (DPM's are [Nx.. Nu..]; an element-wise model sees no
+// difference), or as a column where the set is not so grouped. The function is called once
 // per stage over all the stage's pairs (or blocks of them), from the calling thread only: the
 // solver runs with one thread, since Octave's interpreter is not thread-safe.
 #pragma once
@@ -54,7 +57,8 @@ class OctaveModel final : public dp::Model {
   const ModelStatistics& statistics() const { return statistics_; }
 
  private:
-  octave_value_list Call(const dp::Stage& stage, int64_t n, const double* const* x,
+  // The model at n pairs, given as arrays of `rows` rows (n / rows columns).
+  octave_value_list Call(const dp::Stage& stage, int64_t n, int64_t rows, const double* const* x,
                          const double* const* u, int outputs) const;
   std::string Where(const dp::Stage& stage) const;
 

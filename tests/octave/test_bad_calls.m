@@ -27,9 +27,9 @@ function [X, C, I, out] = bad_model(inp, par)
     case 'states'
       X = {X{1}, X{1}};
     case 'signal size'
-      out.u = [out.u; 1];
+      out.u = [out.u(:); 1];
     case 'mask size'
-      I = [I; 0];
+      I = [I(:); 0];
   end
 end
 

@@ -51,6 +51,12 @@ for method = {'none', 'Line', 'LevelSet'}
   % The signals along the trajectory are the model's at the trajectory's (x, u).
   check_close(res.mf, res.C{1}, [method{1} ': signal mf vs C{1}']);
   assert(all(res.I == 0), 'test_hev: %s: I along the trajectory', method{1});
+  if strcmp(method{1}, 'none')
+    % The split model (input-only parts once per input combination) gives the same numbers.
+    split = dpm(@hev_model_split, par, grd, prb, options);
+    assert(split.cost == res.cost && isequal(split.X{1}, res.X{1}) && isequal(split.mf, res.mf), ...
+           'test_hev: hev_model_split.m differs from hev_model.m');
+  end
   printf('test_hev: %-8s cost %.15g (C++ %.15g), %d model calls, %.3f s in the model of %.3f s\n', ...
          method{1}, res.cost, ref.cost, res.stats.model_calls, res.stats.model_seconds, ...
          res.stats.solve_seconds);
