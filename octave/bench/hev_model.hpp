@@ -94,8 +94,8 @@ inline dp::Problem HevProblem(int stages, int soc_points, int torque_points) {
 // The solver options dpm derives from DPM's default options with the given boundary method
 // (dpm_options.cc): MyInf 1e4, the final box on the nodes (continuous with the line), the
 // forward run interpolating the input map (re-optimizing with the level set), no exact final
-// stages, the cost-to-go kept (SaveMap), one model call per stage.
-inline dp::Options DpmDefaultOptions(const dp::Problem& p, dp::Boundary boundary) {
+// stages, the cost-to-go kept (SaveMap), dpem's block of pairs (the results do not depend on it).
+inline dp::Options DpmDefaultOptions(dp::Boundary boundary) {
   dp::Options o;
   o.num_threads = 1;
   o.infeasible_cost = 1e4;
@@ -106,7 +106,6 @@ inline dp::Options DpmDefaultOptions(const dp::Problem& p, dp::Boundary boundary
                                                   : dp::ForwardMode::kInterpolatePolicy;
   o.exact_final_stages = 0;
   o.store_cost_to_go = true;
-  o.block_pairs = (p.grid.num_nodes() + 2) * p.inputs.num_combinations();
   return o;
 }
 

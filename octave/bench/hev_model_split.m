@@ -17,10 +17,10 @@ function [X, C, I, out] = hev_model_split(inp, par)
   disc = Uoc .* Uoc - 4 .* par.R .* Pel;
   Ib = (Uoc - sqrt(max(disc, 0))) ./ (2 .* par.R);
   X{1} = inp.X{1} - inp.Ts .* Ib ./ par.Q;
-  columns = ones(1, size(inp.X{1}, 2));
-  C{1} = (mf .* inp.Ts) * columns;
+  per_state = ones(1, size(inp.X{1}, 2));  % a row of ones, one per state of the set
+  C{1} = (mf .* inp.Ts) * per_state;
   I = disc < 0 | (Te > par.Te_max | abs(Pm) > par.Pm_max);
-  out.Te = Te * columns;
+  out.Te = Te * per_state;
   out.Ib = Ib;
-  out.mf = mf * columns;
+  out.mf = mf * per_state;
 end

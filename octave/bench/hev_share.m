@@ -50,15 +50,17 @@ options.Verbose = 'off';
 
 printf('hev_share: %d SOC x %d torque points, %d stages (%d pairs per stage), best of %d\n', ...
        nx, nu, stages, nx * nu, repeat);
-printf('%-34s %9s %9s %9s %7s %8s\n', 'variant', 'total s', 'model s', 'dpem s', 'model %', 'calls');
-variants = {'Octave hev_model.m, 1 call/stage', @hev_model, 0;
-            'Octave hev_model_split.m', @hev_model_split, 0;
-            'Octave hev_model.m, BlockPairs 8192', @hev_model, 8192};
+printf('%-40s %9s %9s %9s %7s %8s\n', 'variant', 'total s', 'model s', 'dpem s', 'model %', 'calls');
+% BlockPairs: (x, u) pairs per model call; 0 is one call per stage over all pairs, as DPM does.
+variants = {'hev_model.m, one call per stage', @hev_model, 0;
+            'hev_model.m, BlockPairs 2048', @hev_model, 2048;
+            'hev_model.m, BlockPairs 8192 (default)', @hev_model, 8192;
+            'hev_model.m, BlockPairs 32768', @hev_model, 32768;
+            'hev_model_split.m, one call per stage', @hev_model_split, 0;
+            'hev_model_split.m, BlockPairs 8192', @hev_model_split, 8192};
 for i = 1:rows(variants)
   o = options;
-  if variants{i, 3} > 0
-    o.BlockPairs = variants{i, 3};
-  end
+  o.BlockPairs = variants{i, 3};
   best = [];
   for r = 1:repeat
     res = dpm(variants{i, 2}, par, grd, prb, o);
@@ -68,7 +70,7 @@ for i = 1:rows(variants)
   end
   assert(abs(res.cost - ref1.cost) <= 1e-12 * ref1.cost, 'hev_share: %s: cost %.17g vs C++ %.17g', ...
          variants{i, 1}, res.cost, ref1.cost);
-  printf('%-34s %9.3f %9.3f %9.3f %7.1f %8d\n', variants{i, 1}, best.solve_seconds, ...
+  printf('%-40s %9.3f %9.3f %9.3f %7.1f %8d\n', variants{i, 1}, best.solve_seconds, ...
          best.model_seconds, best.solve_seconds - best.model_seconds, ...
          100 * best.model_seconds / best.solve_seconds, best.model_calls);
 end
@@ -77,5 +79,5 @@ for threads = [1, 2]
   for r = 1:repeat
     best = min(best, reference(exe, nx, nu, stages, threads).seconds);
   end
-  printf('%-34s %9.3f\n', sprintf('C++ hev_model.hpp, %d thread(s)', threads), best);
+  printf('%-40s %9.3f\n', sprintf('C++ hev_model.hpp, %d thread(s)', threads), best);
 end

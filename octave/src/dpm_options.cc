@@ -152,7 +152,10 @@ DpmOptions ParseOptions(const octave_value& value) {
   if (has("Interpolation")) {
     s.interpolation = ParseSpelling<dp::Interpolation>(get("Interpolation"), name("Interpolation"));
   }
-  if (has("BlockPairs")) d.block_pairs = Count(get("BlockPairs"), name("BlockPairs"));
+  if (has("BlockPairs")) {
+    const octave_value v = get("BlockPairs");
+    d.block_pairs = Scalar(v, name("BlockPairs")) == 0.0 ? 0 : Count(v, name("BlockPairs"));
+  }
   s.store_cost_to_go = d.save_map;
   return d;
 }

@@ -25,8 +25,11 @@ struct DpmOptions {
   // DPM's Tol is a state difference; dpem's line_tolerance a fraction of the grid's span, so it
   // is converted once the grid is known.
   std::optional<double> line_tolerance_absolute;
-  // (x, u) pairs per model call; 0 calls the model once per stage over all pairs, as DPM does.
-  int64_t block_pairs = 0;
+  // (x, u) pairs per model call (whole states: at least one state's input combinations); 0
+  // calls the model once per stage over all pairs, as DPM does. The default, dpem's block, is
+  // faster for Octave models too: their temporaries stay in cache and below malloc's mmap
+  // threshold (octave/bench/hev_share.m, benchmarks/RESULTS.md).
+  int64_t block_pairs = dp::Options{}.block_pairs;
 };
 
 // The options as DPM's dpm() returns them (Waitbar, Verbose, Warnings, SaveMap, MyInf, Minimize,

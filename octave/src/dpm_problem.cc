@@ -207,8 +207,8 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
     const double span = p.grid.axis(0).hi() - p.grid.axis(0).lo();
     options.solver.line_tolerance = span > 0.0 ? *options.line_tolerance_absolute / span : 1e-10;
   }
-  // One model call per stage over all its pairs (the boundary line's two extra nodes included),
-  // unless BlockPairs asks for smaller calls.
+  // BlockPairs pairs per model call, or (0) one call per stage over all its pairs, the boundary
+  // line's two extra nodes included.
   options.solver.block_pairs = options.block_pairs > 0
                                    ? options.block_pairs
                                    : (p.grid.num_nodes() + 2) * p.inputs.num_combinations();

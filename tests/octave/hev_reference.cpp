@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   const int soc_points = std::atoi(argv[2]), torque_points = std::atoi(argv[3]);
   const int stages = std::atoi(argv[4]);
   const dp::Problem p = dpem::dpm::bench::HevProblem(stages, soc_points, torque_points);
-  dp::Options o = dpem::dpm::bench::DpmDefaultOptions(p, *boundary);
+  dp::Options o = dpem::dpm::bench::DpmDefaultOptions(*boundary);
   if (argc > 5) o.num_threads = std::atoi(argv[5]);
   const auto start = std::chrono::steady_clock::now();
   const dp::Solution s = dp::Solve(p, o);
