@@ -40,7 +40,7 @@ std::function<void(int, int)> Progress(bool verbose, bool waitbar) {
     };
   }
   if (verbose) {
-    return [last = -1](int done, int total) mutable {
+    return [last = 0](int done, int total) mutable {
       const int decile = total > 0 ? done * 10 / total : 10;
       if (decile == last) return;
       last = decile;
