@@ -48,3 +48,8 @@ dpem_configure_target(dpem_octave)
 configure_file(dpm.m "${CMAKE_CURRENT_BINARY_DIR}/dpm.m" COPYONLY)
 set(DPEM_OCTAVE_DIR "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
 set(DPEM_OCTAVE_BUILT ON PARENT_SCOPE)
+if(DPEM_INSTALL)
+  # Both in one folder (arch-specific, as the oct-file is): addpath('PREFIX/lib/dpem/octave').
+  install(TARGETS dpem_octave LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/dpem/octave")
+  install(FILES dpm.m DESTINATION "${CMAKE_INSTALL_LIBDIR}/dpem/octave")
+endif()

@@ -131,6 +131,15 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
       if (s.isfield("lo")) p.final_lower(i) = Scalar(s.getfield("lo"), name + ".lo");
       if (s.isfield("hi")) p.final_upper(i) = Scalar(s.getfield("hi"), name + ".hi");
       if (p.final_lower(i) > p.final_upper(i)) throw DpmError(name + ": lo > hi");
+      // A box reaching beyond the grid means the grid's edge there (no state leaves the grid).
+      const dp::Axis& a = p.grid.axis(i);
+      if (p.final_lower(i) > a.hi() || p.final_upper(i) < a.lo()) {
+        throw DpmError(name + ": [" + Number(p.final_lower(i)) + ", " + Number(p.final_upper(i)) +
+                       "] lies outside the grid " + Entry("grd.Xn", i) + " [" + Number(a.lo()) +
+                       ", " + Number(a.hi()) + "]");
+      }
+      p.final_lower(i) = std::max(p.final_lower(i), a.lo());
+      p.final_upper(i) = std::min(p.final_upper(i), a.hi());
     }
   }
 

@@ -23,22 +23,28 @@ Matrix Pairs(const double* data, int64_t n, int64_t rows) {
   return m;
 }
 
-// One output array of the model: real, with one value per pair or one for all.
-NDArray OutputArray(const octave_value& v, const std::string& what, int64_t n,
-                    const std::string& where) {
+// One output array of the model: real, with one value per pair or one for all. `what` names it
+// and `where` the stage, both called only for a message, so that a good call builds no strings.
+template <class What, class Where>
+NDArray OutputArray(const octave_value& v, int64_t n, const What& what, const Where& where) {
   if (!(v.isnumeric() || v.islogical())) {
-    throw DpmError(where + ": the model returned " + what + " as a " + v.class_name() +
+    throw DpmError(where() + ": the model returned " + what() + " as a " + v.class_name() +
                    ", expected a real array");
   }
   if (v.iscomplex()) {
-    throw DpmError(where + ": the model returned " + what +
+    throw DpmError(where() + ": the model returned " + what() +
                    " complex (a sqrt or log of a negative number?); mark such pairs in I instead");
   }
   if (v.numel() != n && v.numel() != 1) {
-    throw DpmError(where + ": the model returned " + what + " with " + std::to_string(v.numel()) +
-                   " elements, expected " + std::to_string(n) + " (one per (x, u) pair) or 1");
+    throw DpmError(where() + ": the model returned " + what() + " with " +
+                   std::to_string(v.numel()) + " elements, expected " + std::to_string(n) +
+                   " (one per (x, u) pair) or 1");
   }
   return v.array_value();
+}
+
+std::string Braced(const std::string& name, int index) {
+  return index < 0 ? name : name + "{" + std::to_string(index + 1) + "}";
 }
 
 void Store(const NDArray& a, int64_t n, double* out) {
@@ -158,7 +164,7 @@ void OctaveModel::Probe(const dp::Problem& problem) {
 std::vector<std::string> OctaveModel::signal_names() const {
   std::vector<std::string> names;
   for (const SignalSource& s : signals_) {
-    names.push_back(s.index < 0 ? s.field : s.field + "{" + std::to_string(s.index + 1) + "}");
+    names.push_back(Braced(s.field, s.index));
   }
   names.push_back("I");
   return names;
@@ -172,25 +178,29 @@ void OctaveModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) con
   const bool groups = pairs.num_set_inputs > 0 && pairs.num_set_inputs * pairs.num_set_states == n;
   const octave_value_list out =
       Call(stage, n, groups ? pairs.num_set_inputs : n, pairs.x, pairs.u, outputs);
-  const std::string where = Where(stage);
+  const auto where = [&] { return Where(stage); };
 
   if (!out(0).iscell() || out(0).numel() != num_states_) {
-    throw DpmError(where + ": the model returned X as a " + out(0).class_name() + " with " +
+    throw DpmError(where() + ": the model returned X as a " + out(0).class_name() + " with " +
                    std::to_string(out(0).numel()) + " entries, expected a cell of " +
                    std::to_string(num_states_) + " (one per state)");
   }
   const Cell xs = out(0).cell_value();
   for (int i = 0; i < num_states_; ++i) {
-    Store(OutputArray(xs(i), "X{" + std::to_string(i + 1) + "}", n, where), n, pairs.x_next[i]);
+    const auto what = [i] { return Braced("X", i); };
+    Store(OutputArray(xs(i), n, what, where), n, pairs.x_next[i]);
   }
   if (!out(1).iscell() || out(1).numel() < 1) {
-    throw DpmError(where + ": the model returned C as a " + out(1).class_name() +
+    throw DpmError(where() + ": the model returned C as a " + out(1).class_name() +
                    ", expected a cell {cost}");
   }
-  Store(OutputArray(out(1).cell_value()(0), "C{1}", n, where), n, pairs.cost);
+  Store(OutputArray(
+            out(1).cell_value()(0), n, [] { return std::string("C{1}"); }, where),
+        n, pairs.cost);
   const int mask = static_cast<int>(signals_.size());  // the signal "I"
   if (outputs >= 3 && out.length() >= 3) {
-    const NDArray infeasible = OutputArray(out(2), "I", n, where);
+    const NDArray infeasible = OutputArray(
+        out(2), n, [] { return std::string("I"); }, where);
     const bool one = infeasible.numel() == 1;
     for (int64_t p = 0; p < n; ++p) {
       const double v = infeasible(one ? 0 : static_cast<octave_idx_type>(p));
@@ -203,22 +213,22 @@ void OctaveModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) con
   if (!signals) return;
   if (signals_.empty()) return;
   if (out.length() < 4 || !out(3).isstruct() || out(3).numel() != 1) {
-    throw DpmError(where + ": the model's fourth output (the signals) is missing or not a struct");
+    throw DpmError(where() +
+                   ": the model's fourth output (the signals) is missing or not a struct");
   }
   const octave_scalar_map s = out(3).scalar_map_value();
   for (std::size_t k = 0; k < signals_.size(); ++k) {
     const SignalSource& src = signals_[k];
-    const std::string name =
-        "out." + src.field + (src.index < 0 ? "" : "{" + std::to_string(src.index + 1) + "}");
-    if (!s.isfield(src.field)) throw DpmError(where + ": the model returned no signal " + name);
+    const auto name = [&] { return "out." + Braced(src.field, src.index); };
+    if (!s.isfield(src.field)) throw DpmError(where() + ": the model returned no signal " + name());
     octave_value v = s.getfield(src.field);
     if (src.index >= 0) {
       if (!v.iscell() || v.numel() <= src.index) {
-        throw DpmError(where + ": the model's signal " + name + " is missing");
+        throw DpmError(where() + ": the model's signal " + name() + " is missing");
       }
       v = v.cell_value()(src.index);
     }
-    Store(OutputArray(v, name, n, where), n, pairs.signals[k]);
+    Store(OutputArray(v, n, name, where), n, pairs.signals[k]);
   }
 }
 

@@ -74,6 +74,8 @@ g = grd; g.Nx{1} = 2.5;
 expect_error(@() dpm(@good_model, par, g, prb, options), 'grd.Nx{1}', 'positive integer');
 g = grd; g.X0{1} = 5;
 expect_error(@() dpm(@good_model, par, g, prb, options), 'grd.X0{1}', 'outside');
+g = grd; g.XN{1}.lo = 2.5; g.XN{1}.hi = 3;
+expect_error(@() dpm(@good_model, par, g, prb, options), 'grd.XN{1}', 'outside the grid');
 g = grd; g.Un = {};
 expect_error(@() dpm(@good_model, par, g, prb, options), 'grd.Un', 'expected 1 entries');
 p = prb; p.W{1} = 1:3;
