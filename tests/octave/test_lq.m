@@ -9,6 +9,16 @@ function [X, C, I, out] = lq_model(inp, par)
   out.u = inp.U{1};
 end
 
+% Two decoupled copies of it: J* = P_0 (x1^2 + x2^2).
+function [X, C, I, out] = lq_model2(inp, par)
+  X{1} = par.a .* inp.X{1} + par.b .* inp.U{1};
+  X{2} = par.a .* inp.X{2} + par.b .* inp.U{2};
+  C{1} = par.q .* (inp.X{1} .* inp.X{1} + inp.X{2} .* inp.X{2}) + ...
+         par.r .* (inp.U{1} .* inp.U{1} + inp.U{2} .* inp.U{2});
+  I = 0;
+  out = struct();
+end
+
 par = struct('a', 0.9, 'b', 0.5, 'q', 1, 'r', 1, 'p', 2);
 N = 15;
 x0 = 1;
@@ -60,4 +70,22 @@ neg = par; neg.q = -par.q; neg.r = -par.r;
 options_max = options; options_max.Minimize = 0; options_max.gN{1} = -options.gN{1};
 res_max = dpm(@lq_model, neg, grd, prb, options_max);
 check(abs(res_max.cost + res.cost) < 1e-9 * exact, sprintf('maximize: %.12g', res_max.cost));
+
+% Two states (the level set, the terminal cost on the 2-D grid): the plumbing of X{2}, U{2} and
+% dyn.Jo{1}'s shape, on a coarse grid.
+g2.Nx = {41, 41}; g2.Xn = {struct('lo', -1.5, 'hi', 1.5), struct('lo', -1.5, 'hi', 1.5)};
+g2.Nu = {31, 31}; g2.Un = {struct('lo', -1.5, 'hi', 1.5), struct('lo', -1.5, 'hi', 1.5)};
+g2.X0 = {x0, -0.5 * x0};
+[n1, n2] = ndgrid(linspace(-1.5, 1.5, 41));
+o2 = options;
+o2.gN{1} = par.p .* (n1 .^ 2 + n2 .^ 2);
+o2.BoundaryMethod = 'LevelSet';
+[r2, d2] = dpm(@lq_model2, par, g2, prb, o2);
+exact2 = P * (x0^2 + (0.5 * x0)^2);
+check(strcmp(r2.status, 'optimal'), ['2 states: status ' r2.status]);
+check(abs(r2.cost - exact2) < 3e-2 * exact2, sprintf('2 states: cost %.6g vs %.6g', r2.cost, exact2));
+check(max(abs(r2.X{2}(2:end) - (par.a * r2.X{2}(1:end-1) + par.b * r2.U{2}))) < 1e-12, '2 states: dynamics');
+check(isequal(size(d2.Jo{1}), [41, 41, N + 1]), '2 states: size of dyn.Jo{1}');
+check(max(max(abs(d2.Jo{1}(:, :, end) - o2.gN{1}))) == 0, '2 states: dyn.Jo{1} at N');
+printf('test_lq: 2 states, cost %.6g, Riccati %.6g\n', r2.cost, exact2);
 printf('test_lq: passed\n');
