@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "dpm_error.hpp"
 
@@ -133,7 +134,23 @@ void OctaveModel::Probe(const dp::Problem& problem) {
   std::vector<const double*> xp, up;
   for (double& v : x) xp.push_back(&v);
   for (double& v : u) up.push_back(&v);
-  const octave_value_list out = Call(stage, 1, 1, xp.data(), up.data(), outputs_);
+  octave_value_list out;
+  if (declared >= 0) {
+    out = Call(stage, 1, 1, xp.data(), up.data(), outputs_);
+  } else {
+    // An anonymous function or varargout declares no count: ask for four outputs, and for fewer
+    // where that fails (an anonymous deal(X, C, I)); the first failure is the one reported.
+    std::optional<DpmError> first;
+    for (outputs_ = 4; outputs_ >= 2; --outputs_) {
+      try {
+        out = Call(stage, 1, 1, xp.data(), up.data(), outputs_);
+        break;
+      } catch (const DpmError& e) {
+        if (!first) first = e;
+      }
+    }
+    if (outputs_ < 2) throw *first;
+  }
   signals_.clear();
   if (outputs_ < 4 || out.length() < 4 || out(3).isempty()) return;
   const std::string where = Where(stage) + ", the first call";
