@@ -68,7 +68,9 @@ octave_scalar_map DefaultOptions() {
 }
 
 DpmOptions ParseOptions(const octave_value& value) {
-  const octave_scalar_map o = Struct(value, "options");
+  // [] stands for DPM's defaults.
+  const octave_scalar_map o =
+      value.isempty() && !value.isstruct() ? DefaultOptions() : Struct(value, "options");
   RejectUnknownFields(o, "options", KnownOptions(), "unsupported option");
   const auto has = [&](const char* f) { return o.isfield(f); };
   const auto get = [&](const char* f) { return o.getfield(f); };

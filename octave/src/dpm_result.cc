@@ -8,6 +8,19 @@ namespace dpem::dpm {
 
 namespace {
 
+// Column k of the trajectory's signals, NaN where the run recorded none.
+RowVector SignalRow(const dp::Trajectory& t, std::size_t k) {
+  const auto col = static_cast<Eigen::Index>(k);
+  if (col < t.signals.cols()) {
+    RowVector r(static_cast<octave_idx_type>(t.signals.rows()));
+    for (octave_idx_type i = 0; i < r.numel(); ++i) r(i) = t.signals(i, col);
+    return r;
+  }
+  RowVector r(static_cast<octave_idx_type>(t.num_stages()));
+  r.fill(octave_NaN);
+  return r;
+}
+
 template <class Column>
 RowVector Row(const Column& c) {
   RowVector r(static_cast<octave_idx_type>(c.size()));
@@ -33,7 +46,7 @@ octave_scalar_map ResultStruct(const dp::Problem& problem, const dp::Solution& s
   std::vector<std::string> order;
   const auto& sources = model.signal_sources();
   for (std::size_t k = 0; k < sources.size(); ++k) {
-    const RowVector values = Row(t.signals.col(static_cast<Eigen::Index>(k)));
+    const RowVector values = SignalRow(t, k);
     if (sources[k].index < 0) {
       res.assign(sources[k].field, values);
       continue;
@@ -52,7 +65,7 @@ octave_scalar_map ResultStruct(const dp::Problem& problem, const dp::Solution& s
   Cell c(1, 1);
   c(0) = Row(t.stage_cost);
   res.assign("C", c);
-  res.assign("I", Row(t.signals.col(static_cast<Eigen::Index>(sources.size()))));
+  res.assign("I", SignalRow(t, sources.size()));
 
   res.assign("status", dp::ToString(solution.status));
   res.assign("message", solution.message);

@@ -99,6 +99,9 @@ expect_error(@() dpm(@good_model, par, grd, prb), 'expected dpm(@model, par, grd
 expect_error(@() dpm(42, par, grd, prb, options), 'model', 'function handle');
 expect_error(@() dpm(@one_output, par, grd, prb, options), 'model', 'at least [X, C]');
 
+% options = [] stands for dpm()'s defaults.
+res = dpm(@good_model, par, grd, prb, []);
+assert(strcmp(res.status, 'optimal'), 'test_bad_calls: options []: %s', res.status);
 % An anonymous model that returns three outputs works; one that errors names the stage.
 res = dpm(@(inp, par) deal({inp.X{1} + inp.U{1}}, {inp.U{1} .^ 2}, 0), par, grd, prb, options);
 assert(strcmp(res.status, 'optimal'), 'test_bad_calls: the anonymous model: %s', res.status);
