@@ -6,7 +6,9 @@
 %     octave-cli --no-init-file --path build/octave --path octave/bench octave/bench/hev_share.m
 %
 % Optional: NX, NU, STAGES, REPEAT in the environment (201, 201, 600, 3). Prints a table; each
-% figure is the fastest of REPEAT runs.
+% figure is the fastest of REPEAT runs. "dpem s" is the solve without the model's own time; the
+% adapter's copies of the pairs into Octave arrays and of the outputs back ("copies s") are part
+% of it.
 1;
 
 function v = env_number(name, default)
@@ -50,7 +52,8 @@ options.Verbose = 'off';
 
 printf('hev_share: %d SOC x %d torque points, %d stages (%d pairs per stage), best of %d\n', ...
        nx, nu, stages, nx * nu, repeat);
-printf('%-40s %9s %9s %9s %7s %8s\n', 'variant', 'total s', 'model s', 'dpem s', 'model %', 'calls');
+printf('%-40s %9s %9s %9s %9s %7s %8s\n', 'variant', 'total s', 'model s', 'dpem s', 'copies s', ...
+       'model %', 'calls');
 % BlockPairs: (x, u) pairs per model call; 0 is one call per stage over all pairs, as DPM does.
 variants = {'hev_model.m, one call per stage', @hev_model, 0;
             'hev_model.m, BlockPairs 2048', @hev_model, 2048;
@@ -70,8 +73,8 @@ for i = 1:rows(variants)
   end
   assert(abs(res.cost - ref1.cost) <= 1e-12 * ref1.cost, 'hev_share: %s: cost %.17g vs C++ %.17g', ...
          variants{i, 1}, res.cost, ref1.cost);
-  printf('%-40s %9.3f %9.3f %9.3f %7.1f %8d\n', variants{i, 1}, best.solve_seconds, ...
-         best.model_seconds, best.solve_seconds - best.model_seconds, ...
+  printf('%-40s %9.3f %9.3f %9.3f %9.3f %7.1f %8d\n', variants{i, 1}, best.solve_seconds, ...
+         best.model_seconds, best.solve_seconds - best.model_seconds, best.convert_seconds, ...
          100 * best.model_seconds / best.solve_seconds, best.model_calls);
 end
 for threads = [1, 2]

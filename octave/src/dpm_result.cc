@@ -73,6 +73,7 @@ octave_scalar_map ResultStruct(const dp::Problem& problem, const dp::Solution& s
   octave_scalar_map stats;
   const ModelStatistics& m = model.statistics();
   stats.assign("model_seconds", m.seconds);
+  stats.assign("convert_seconds", m.convert_seconds);
   stats.assign("model_calls", static_cast<double>(m.calls));
   stats.assign("model_pairs", static_cast<double>(m.pairs));
   stats.assign("backward_seconds", solution.statistics.backward_seconds);

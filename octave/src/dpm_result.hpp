@@ -13,7 +13,7 @@ namespace dpem::dpm {
 
 // res.X{i} (1 x N+1), res.U{j}, res.C{1}, res.I and one field per signal (1 x N); besides DPM's,
 // res.status, res.message, res.cost (J, the terminal cost included) and res.stats (time in the
-// Octave model and in the solver).
+// Octave model, in the adapter's copies and in the solver).
 octave_scalar_map ResultStruct(const dp::Problem& problem, const dp::Solution& solution,
                                const OctaveModel& model, double solve_seconds);
 

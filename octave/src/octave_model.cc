@@ -73,6 +73,7 @@ std::string OctaveModel::Where(const dp::Stage& stage) const {
 octave_value_list OctaveModel::Call(const dp::Stage& stage, int64_t n, int64_t rows,
                                     const double* const* x, const double* const* u,
                                     int outputs) const {
+  const auto copy_start = std::chrono::steady_clock::now();
   Cell xs(1, num_states_), us(1, num_inputs_), ws(1, stage.num_exogenous);
   for (int i = 0; i < num_states_; ++i) xs(i) = Pairs(x[i], n, rows);
   for (int j = 0; j < num_inputs_; ++j) us(j) = Pairs(u[j], n, rows);
@@ -86,6 +87,7 @@ octave_value_list OctaveModel::Call(const dp::Stage& stage, int64_t n, int64_t r
   args(0) = inp;
   args(1) = parameters_;
   const auto start = std::chrono::steady_clock::now();
+  statistics_.convert_seconds += std::chrono::duration<double>(start - copy_start).count();
   octave_value_list out;
   try {
     out = octave::feval(function_, args, outputs);
@@ -195,6 +197,15 @@ void OctaveModel::Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) con
   const bool groups = pairs.num_set_inputs > 0 && pairs.num_set_inputs * pairs.num_set_states == n;
   const octave_value_list out =
       Call(stage, n, groups ? pairs.num_set_inputs : n, pairs.x, pairs.u, outputs);
+  // The copy of the outputs, whichever way Evaluate returns.
+  struct CopyTimer {
+    ModelStatistics& statistics;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    ~CopyTimer() {
+      statistics.convert_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } copy_timer{statistics_};
   const auto where = [&] { return Where(stage); };
 
   if (!out(0).iscell() || out(0).numel() != num_states_) {

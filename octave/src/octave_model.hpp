@@ -28,6 +28,8 @@ struct ModelStatistics {
   int64_t calls = 0;
   int64_t pairs = 0;
   double seconds = 0.0;  // inside the Octave function (the call itself)
+  // Copying the pairs into Octave arrays and the outputs back (the adapter's share of dpem's).
+  double convert_seconds = 0.0;
 };
 
 class OctaveModel final : public dp::Model {
