@@ -85,7 +85,8 @@ octave_value_list Run(const octave_value_list& args, int nargout) {
       }
       break;
     case dp::Status::kInfeasible:
-      throw DpmError("infeasible: " + solution.message);
+      // The solver counts stages from 0, dpm's messages from 1 as DPM does: say which.
+      throw DpmError("infeasible (stages counted from 0 here): " + solution.message);
     case dp::Status::kInvalidInput:
     case dp::Status::kTooLarge:
       throw DpmError(solution.message);
