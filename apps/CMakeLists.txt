@@ -2,7 +2,7 @@ find_package(CLI11 2.1 REQUIRED)
 
 file(GLOB dpem_app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(dpem ${dpem_app_sources})
-target_link_libraries(dpem PRIVATE dpem::problems dpem::controllers dpem::startup CLI11::CLI11)
+target_link_libraries(dpem PRIVATE dpem::study dpem::problems dpem::controllers dpem::startup CLI11::CLI11)
 # `dpem sdp` (stochastic DP) when SuiteSparse and GraphBLAS were found.
 if(TARGET dpem::sdp)
   target_link_libraries(dpem PRIVATE dpem::sdp)

@@ -19,34 +19,12 @@ double Now() {
 
 }  // namespace
 
-models::Cycle LoadCycle(const std::string& spec, const std::string& mat_vars) {
-  try {
-    const models::MatCycleVariables vars =
-        mat_vars.empty() ? models::MatCycleVariables{}
-                         : models::ParseMatCycleVariables(mat_vars, "--cycle-vars: ");
-    return models::LoadCycle(spec, vars);
-  } catch (const models::DataError& e) {
-    throw UsageError(e.what());
-  }
-}
-
 std::unique_ptr<problems::PowertrainProblem> LoadProblem(const SolveFlags& flags) {
   if (!flags.run_file.empty()) return LoadRunFile(flags.run_file, RunFileRegistry()).problem;
   try {
     std::unique_ptr<problems::PowertrainProblem> p = problems::MakeProblem(flags.problem);
     if (!flags.config.empty()) p->LoadConfig(flags.config);
     return p;
-  } catch (const problems::ConfigError& e) {
-    throw UsageError(e.what());
-  } catch (const models::DataError& e) {
-    throw UsageError(e.what());
-  }
-}
-
-dp::Problem BuildOrThrow(const problems::PowertrainProblem& problem, const models::Cycle& cycle,
-                         const problems::GridSettings& grids) {
-  try {
-    return problem.Build(cycle, grids);
   } catch (const problems::ConfigError& e) {
     throw UsageError(e.what());
   } catch (const models::DataError& e) {

@@ -10,6 +10,8 @@
 #include "dpem/dp/options.hpp"
 #include "dpem/models/cycle.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
+#include "dpem/study/assemble.hpp"
+#include "dpem/study/run_error.hpp"
 
 namespace dpem::cli {
 
@@ -24,9 +26,9 @@ enum ExitCode {
 };
 
 // Bad input on the command line or in a file it names: exit code 2 with the message.
-class UsageError : public std::runtime_error {
+class UsageError : public study::RunError {
  public:
-  using std::runtime_error::runtime_error;
+  using study::RunError::RunError;
 };
 
 // The flags every command that solves shares.
@@ -77,14 +79,11 @@ struct SweepFlags {
   bool quiet = false;
 };
 
-// A cycle by name, data: path, CSV or MAT file (models::LoadCycle), `mat_vars` choosing a MAT
-// file's variables; UsageError otherwise.
-models::Cycle LoadCycle(const std::string& spec, const std::string& mat_vars = "");
+// Cycles and the problem on one (study::RunError for bad input).
+using study::BuildOrThrow;
+using study::LoadCycle;
 // The problem with the config applied; UsageError for an unknown name or a bad config.
 std::unique_ptr<problems::PowertrainProblem> LoadProblem(const SolveFlags& flags);
-// The problem on the cycle; UsageError for inconsistent parameters or maps.
-dp::Problem BuildOrThrow(const problems::PowertrainProblem& problem, const models::Cycle& cycle,
-                         const problems::GridSettings& grids);
 // The problem's default options with the flags applied.
 dp::Options MakeOptions(const problems::PowertrainProblem& problem, const SolveFlags& flags);
 

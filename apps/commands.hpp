@@ -12,9 +12,7 @@ namespace dpem::cli {
 int RunSolve(const SolveFlags& flags);
 int RunCompare(const CompareFlags& flags);
 int RunSweep(const SweepFlags& flags);
-// The built-in controllers, and the stochastic DP trained on `train_cycles` (comma-separated)
-// when SuiteSparse was found (UsageError for training cycles without it).
-controllers::ControllerRegistry CompareRegistry(const std::string& train_cycles);
+using study::CompareRegistry;
 int RunControllers();
 int RunCycles();
 // With run_file, the whole run file of the problem's defaults (run_file.hpp).

@@ -15,10 +15,6 @@
 #include "result_folder.hpp"
 #include "run_file.hpp"
 
-#ifdef DPEM_HAVE_SDP
-#include "dpem/sdp/compare_entry.hpp"
-#endif
-
 namespace dpem::cli {
 
 namespace {
@@ -84,21 +80,6 @@ void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
 }
 
 }  // namespace
-
-ctl::ControllerRegistry CompareRegistry(const std::string& train_cycles) {
-#ifdef DPEM_HAVE_SDP
-  std::vector<models::Cycle> training;
-  for (const std::string& name : ctl::SplitNames(train_cycles)) training.push_back(LoadCycle(name));
-  return sdp::ControllersWithSdp(std::move(training), train_cycles);
-#else
-  if (!train_cycles.empty()) {
-    throw UsageError(
-        "--train-cycles: this dpem was built without SuiteSparse, so without the "
-        "stochastic DP (sdp)");
-  }
-  return ctl::BuiltinControllers();
-#endif
-}
 
 int RunCompare(const CompareFlags& flags) {
   const SolveFlags& f = flags.solve;

@@ -20,7 +20,7 @@ std::string SignalName(int signal) {
 }  // namespace
 
 Interrupted::Interrupted(int signal, const std::string& during)
-    : std::runtime_error("interrupted by " + SignalName(signal) + " during " + during),
+    : study::RunStopped("interrupted by " + SignalName(signal) + " during " + during),
       signal_(signal) {}
 
 void InstallInterruptHandlers() {

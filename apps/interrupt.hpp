@@ -6,10 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "dpem/study/run_error.hpp"
+
 namespace dpem::cli {
 
 // A run stopped by a signal; exit code 128 + signal (130 for SIGINT, 143 for SIGTERM).
-class Interrupted : public std::runtime_error {
+class Interrupted : public study::RunStopped {
  public:
   Interrupted(int signal, const std::string& during);
   int signal() const { return signal_; }

@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) return RunSweep(sweep_flags);
     if (info->parsed()) return RunInfo(info_problem, info_run_file);
     if (sdp->parsed()) return RunSdp(sdp_flags);
-  } catch (const UsageError& e) {
+  } catch (const dpem::study::RunError& e) {  // UsageError among them
     std::fprintf(stderr, "dpem: error: %s\n", e.what());
     return kBadInput;
   } catch (const Interrupted& e) {

@@ -1,69 +1,20 @@
-// The run file: one TOML that describes a whole run and reproduces it. Its tables are the
-// problem's own ([vehicle], [battery], ... and the top-level `cycle`), [run] (the command, the
-// problem, the controllers of a comparison and how it values SOC), [grid] (the grid sizes),
-// [solver] (every dp::Options field that changes a result, with its range), and for a comparison
-// the controllers' tables ([ecms], [rule], ...). `dpem run FILE` runs it; every result folder
-// holds the fully resolved `run.toml` of its run, which `dpem run` reproduces bit for bit.
+// `dpem run FILE`: the run file (dpem/study/run_file.hpp) run with the flags that override it.
 #pragma once
 
-#include <filesystem>
-#include <memory>
 #include <string>
 
-#include "cli.hpp"
-#include "dpem/controllers/registry.hpp"
-#include "dpem/dp/options.hpp"
-#include "dpem/problems/parameter_set.hpp"
-#include "dpem/problems/powertrain_problem.hpp"
+#include "dpem/study/run_file.hpp"
 
 namespace dpem::cli {
 
-// The [solver] table: dp::Options' result-changing fields, enums by their spellings.
-struct SolverValues {
-  std::string boundary, interpolation, forward, implementation, final_constraint;
-  double infeasible_cost = 0.0, line_tolerance = 0.0;
-  int threads = 0, line_max_iterations = 0, exact_final_stages = 0;
-  bool fast_paths = true, respace_between_lines = false, maximize = false;
-
-  static SolverValues From(const dp::Options& options);
-  // `base` with these values.
-  dp::Options ApplyTo(dp::Options base) const;
-};
-
-// [run] and [grid].
-struct RunValues {
-  std::string command = "solve";  // "solve" or "compare"
-  std::string problem;
-  std::string controllers;                 // compare: comma-separated; "" = all that apply
-  std::string soc_correction = "dp";       // compare: "dp" or "fixed"
-  std::string train_cycles;                // compare: the stochastic DP's; "" = the compared cycle
-  int state_points = 0, input_points = 0;  // 0 = the problem's default
-  SolverValues solver;
-};
-
-// The whole file's parameters bound to the values, the problem and (for compare) the settings.
-problems::ParameterSet RunParameters(RunValues& values, problems::PowertrainProblem& problem,
-                                     controllers::ControllerSettings* settings);
-
-// A run file read: the problem with its parameters, the values, the controllers' settings.
-struct RunFile {
-  RunValues values;
-  std::unique_ptr<problems::PowertrainProblem> problem;
-  controllers::ControllerSettings settings;
-};
-// Reads FILE; UsageError naming the file, line and key for anything wrong.
-RunFile LoadRunFile(const std::string& file, const controllers::ControllerRegistry& registry);
-// The same from a text of `problem`'s parameters (a sweep's point), `source` naming it in errors
-// and relative paths taken from base_dir.
-RunFile LoadRunText(const std::string& text, const std::string& problem, const std::string& source,
-                    const std::filesystem::path& base_dir,
-                    const controllers::ControllerRegistry& registry);
-
-// The resolved run file of a run: the problem as configured (its `cycle` set to the cycle used),
-// the command, controllers, grids and options as used.
-std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& problem,
-                            const std::string& cycle, const dp::Options& options,
-                            controllers::ControllerSettings* settings);
+// The run description's names where the command line uses them.
+using study::LoadRunFile;
+using study::ResolvedRunToml;
+using study::RunFile;
+using study::RunFileRegistry;
+using study::RunParameters;
+using study::RunValues;
+using study::SolverValues;
 
 // `dpem run FILE` with the flags that override the file's values (empty or negative: not given).
 struct RunFlags {
@@ -73,8 +24,5 @@ struct RunFlags {
   bool quiet = false, no_plots = false;
 };
 int RunRunFile(const RunFlags& flags);
-
-// The controllers a run file may configure: the built-in ones and the stochastic DP's.
-controllers::ControllerRegistry RunFileRegistry();
 
 }  // namespace dpem::cli

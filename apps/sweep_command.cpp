@@ -14,8 +14,6 @@
 #include "dpem/problems/output.hpp"
 #include "interrupt.hpp"
 #include "output_files.hpp"
-#include "sweep_plan.hpp"
-#include "sweep_point.hpp"
 #include "sweep_schedule.hpp"
 #include "sweep_table.hpp"
 

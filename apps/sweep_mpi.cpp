@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "cli.hpp"
-#include "sweep_point.hpp"
 #include "sweep_schedule.hpp"
 
 #ifdef DPEM_HAVE_MPI
@@ -64,10 +63,7 @@ void ManagerLoop(Manager& m, int ranks) {
     local.emplace_back([&m, &local_error] {
       try {
         for (int64_t i = m.Take(); i >= 0; i = m.Take()) {
-          const auto folder = m.work.point_folders.empty()
-                                  ? std::filesystem::path()
-                                  : m.work.point_folders / std::to_string(i);
-          m.Deliver(SolvePoint(*m.work.plan, i, m.work.threads, folder), 0);
+          m.Deliver(SolveWorkPoint(m.work, i), 0);
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(m.mutex);
@@ -113,9 +109,7 @@ void WorkerLoop(const SweepWork& work) {
     int64_t i = -1;
     MPI_Recv(&i, 1, MPI_INT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kTagStop) return;
-    const auto folder = work.point_folders.empty() ? std::filesystem::path()
-                                                   : work.point_folders / std::to_string(i);
-    row = SolvePoint(*work.plan, i, work.threads, folder).dump();
+    row = SolveWorkPoint(work, i).dump();
   }
 }
 

@@ -7,18 +7,16 @@
 #include <string>
 #include <thread>
 
-#include "sweep_point.hpp"
+#include "interrupt.hpp"
 
 namespace dpem::cli {
 
-namespace {
-
-std::filesystem::path PointFolder(const SweepWork& work, int64_t i) {
-  return work.point_folders.empty() ? std::filesystem::path()
-                                    : work.point_folders / std::to_string(i);
+nlohmann::json SolveWorkPoint(const SweepWork& work, int64_t i) {
+  const std::filesystem::path folder =
+      work.point_folders.empty() ? std::filesystem::path() : work.point_folders / std::to_string(i);
+  return study::SolvePoint(*work.plan, i, work.threads, folder,
+                           [] { ThrowIfInterrupted("a point of the sweep"); });
 }
-
-}  // namespace
 
 void RunSweepLocal(const SweepWork& work, const RowSink& sink) {
   const int64_t n = work.plan->size();
@@ -32,7 +30,7 @@ void RunSweepLocal(const SweepWork& work, const RowSink& sink) {
         const int64_t i = next++;
         if (i >= n) return;
         if (!work.todo[i]) continue;
-        const nlohmann::json row = SolvePoint(*work.plan, i, work.threads, PointFolder(work, i));
+        const nlohmann::json row = SolveWorkPoint(work, i);
         std::lock_guard<std::mutex> lock(sink_mutex);
         sink(row, 0);
       }

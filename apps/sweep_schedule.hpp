@@ -10,9 +10,14 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "sweep_plan.hpp"
+#include "dpem/study/sweep_plan.hpp"
+#include "dpem/study/sweep_point.hpp"
 
 namespace dpem::cli {
+
+using study::kSweepPointsWithoutYes;
+using study::kSweepTimingKey;
+using study::SweepPlan;
 
 struct SweepWork {
   const SweepPlan* plan = nullptr;
@@ -21,6 +26,9 @@ struct SweepWork {
   int threads = 1;                      // the backward sweep's threads of each point
   std::filesystem::path point_folders;  // "" = none; else FOLDER/<point>/
 };
+
+// Point i's row (study::SolvePoint), in its folder if any, stopped by a signal at a stage's end.
+nlohmann::json SolveWorkPoint(const SweepWork& work, int64_t i);
 
 // Receives each finished point's row and the rank that solved it (0 locally), one call at a time,
 // on the collecting process only.

@@ -11,7 +11,6 @@
 
 #include "cli.hpp"
 #include "dpem/problems/output.hpp"
-#include "sweep_point.hpp"
 
 namespace dpem::cli {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "sweep_plan.hpp"
+#include "sweep_schedule.hpp"
 
 namespace dpem::cli {
 

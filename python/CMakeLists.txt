@@ -66,7 +66,7 @@ message(STATUS "dpem: Python bindings for ${Python_EXECUTABLE} (${Python_VERSION
 file(GLOB dpem_python_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 # NO_EXTRAS: no link-time optimization and no stripping (faster links, usable backtraces).
 pybind11_add_module(dpem_python_extension MODULE NO_EXTRAS ${dpem_python_sources})
-target_link_libraries(dpem_python_extension PRIVATE dpem::problems dpem::controllers)
+target_link_libraries(dpem_python_extension PRIVATE dpem::study dpem::problems dpem::controllers)
 # The stochastic DP as the comparison's `sdp`, as in the command line, when SuiteSparse was found.
 if(TARGET dpem::sdp)
   target_link_libraries(dpem_python_extension PRIVATE dpem::sdp)

@@ -27,17 +27,21 @@ from ._compare import Comparison, compare, controllers, default_controller_confi
 from ._config import dict_to_toml
 from ._problem import Axis, Discrete, Exogenous, Problem, Stage
 from ._result import Result
+from ._sweep import sweep
 
 ConfigError = _dpem.ConfigError
 ConfigError.__doc__ = ("Bad parameters: an unknown key, a wrong type or a value out of range "
                        "(a ValueError, with the command line's message).")
+RunError = _dpem.RunError
+RunError.__doc__ = ("A bad run or sweep file: a key the problem does not have, an empty range "
+                    "(a ValueError, with the command line's message).")
 DataError = _dpem.DataError
 DataError.__doc__ = ("A bad data file or cycle: a missing file, a bad column or sample (a "
                      "ValueError, with the command line's message).")
 
 __all__ = [
     "__version__", "Axis", "BuiltinProblem", "Comparison", "ConfigError", "Cycle", "DataError",
-    "Discrete",
+    "Discrete", "RunError", "sweep",
     "Exogenous", "Problem", "Result", "Stage", "compare", "controllers", "cycles",
     "data_directory", "data_file", "default_config", "default_controller_config",
     "dict_to_toml", "info", "load_cycle", "load_problem", "problems", "solve",

@@ -13,5 +13,6 @@ void RegisterModelProblems(pybind11::module_& m);
 void RegisterResults(pybind11::module_& m);
 void RegisterBuiltinProblems(pybind11::module_& m);
 void RegisterCompare(pybind11::module_& m);
+void RegisterSweep(pybind11::module_& m);
 
 }  // namespace dpem::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_dpem, m) {
   dpem::python::RegisterModelProblems(m);
   dpem::python::RegisterBuiltinProblems(m);
   dpem::python::RegisterCompare(m);
+  dpem::python::RegisterSweep(m);
 }

@@ -1,4 +1,4 @@
-#include "sweep_plan.hpp"
+#include "dpem/study/sweep_plan.hpp"
 
 #include <toml++/toml.h>
 
@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "cli.hpp"
-#include "run_file.hpp"
+#include "dpem/study/run_error.hpp"
+#include "dpem/study/run_file.hpp"
 
-namespace dpem::cli {
+namespace dpem::study {
 
 namespace {
 
@@ -48,15 +48,15 @@ std::vector<std::string> RangeValues(const std::filesystem::path& file, const st
                step = NumberOf(range, "step");
   const std::string where = Where(file, range) + "[sweep] " + key + ": ";
   if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step)) {
-    throw UsageError(where + "from, to and step must be finite numbers");
+    throw RunError(where + "from, to and step must be finite numbers");
   }
-  if (step == 0.0) throw UsageError(where + "a step of zero never reaches `to`");
+  if (step == 0.0) throw RunError(where + "a step of zero never reaches `to`");
   const double steps = (to - from) / step;
   if (steps < -1e-9) {
-    throw UsageError(where + "the range is empty: a step of " + Literal(*range.get("step")) +
-                     " goes away from `to`");
+    throw RunError(where + "the range is empty: a step of " + Literal(*range.get("step")) +
+                   " goes away from `to`");
   }
-  if (steps > 1e9) throw UsageError(where + "more than 1e9 values");
+  if (steps > 1e9) throw RunError(where + "more than 1e9 values");
   const auto count = static_cast<int64_t>(std::floor(steps + 1e-9)) + 1;
   const bool integers = range.get("from")->is_integer() && range.get("to")->is_integer() &&
                         range.get("step")->is_integer();
@@ -79,7 +79,7 @@ void CollectParameters(const std::filesystem::path& file, const toml::table& tab
     const std::string key = prefix + std::string(name.str());
     if (prefix.empty() && (key == "cycles" || key == "points")) continue;
     if (const toml::array* list = node.as_array()) {
-      if (list->empty()) throw UsageError(Where(file, node) + "[sweep] " + key + ": an empty list");
+      if (list->empty()) throw RunError(Where(file, node) + "[sweep] " + key + ": an empty list");
       SweepParameter p{key, {}};
       for (const toml::node& v : *list) p.values.push_back(Literal(v));
       out->push_back(std::move(p));
@@ -90,8 +90,8 @@ void CollectParameters(const std::filesystem::path& file, const toml::table& tab
         CollectParameters(file, *t, key + ".", out);
       }
     } else {
-      throw UsageError(Where(file, node) + "[sweep] " + key +
-                       ": a swept parameter takes a list [a, b, ...] or a range {from, to, step}");
+      throw RunError(Where(file, node) + "[sweep] " + key +
+                     ": a swept parameter takes a list [a, b, ...] or a range {from, to, step}");
     }
   }
 }
@@ -134,29 +134,29 @@ SweepPlan SweepPlan::Load(const std::filesystem::path& file, int64_t max_points)
   try {
     root = toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
-    throw UsageError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                     std::string(e.description()));
+    throw RunError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
+                   std::string(e.description()));
   }
   const toml::table* sweep = root["sweep"].as_table();
   if (sweep == nullptr) {
-    throw UsageError(file.string() +
-                     ": no [sweep] table: a sweep file is a run file (dpem info "
-                     "PROBLEM --run-file) with a [sweep] table of swept values");
+    throw RunError(file.string() +
+                   ": no [sweep] table: a sweep file is a run file (dpem info "
+                   "PROBLEM --run-file) with a [sweep] table of swept values");
   }
   plan.problem_ = root["run"]["problem"].value_or(std::string());
   if (plan.problem_.empty()) {
-    throw UsageError(file.string() + ": no [run] problem: the sweep file names its problem");
+    throw RunError(file.string() + ": no [run] problem: the sweep file names its problem");
   }
 
   std::vector<SweepParameter> parameters;
   if (const toml::node* cycles = sweep->get("cycles")) {
     const toml::array* list = cycles->as_array();
     if (list == nullptr || list->empty()) {
-      throw UsageError(Where(file, *cycles) + "[sweep] cycles: a non-empty list of cycle names");
+      throw RunError(Where(file, *cycles) + "[sweep] cycles: a non-empty list of cycle names");
     }
     SweepParameter p{"cycle", {}};
     for (const toml::node& c : *list) {
-      if (!c.is_string()) throw UsageError(Where(file, c) + "[sweep] cycles: names, as strings");
+      if (!c.is_string()) throw RunError(Where(file, c) + "[sweep] cycles: names, as strings");
       p.values.push_back(Literal(c));
     }
     parameters.push_back(std::move(p));
@@ -168,22 +168,22 @@ SweepPlan SweepPlan::Load(const std::filesystem::path& file, int64_t max_points)
   if (const toml::node* points = sweep->get("points")) {
     const toml::array* list = points->as_array();
     if (list == nullptr || list->empty()) {
-      throw UsageError(Where(file, *points) + "[sweep] points: a non-empty list of tables");
+      throw RunError(Where(file, *points) + "[sweep] points: a non-empty list of tables");
     }
     for (const toml::node& point : *list) {
-      if (!point.is_table()) throw UsageError(Where(file, point) + "[sweep] points: tables");
+      if (!point.is_table()) throw RunError(Where(file, point) + "[sweep] points: tables");
       explicit_points.emplace_back();
       FlattenPoint(*point.as_table(), "", &explicit_points.back());
     }
     for (const SweepParameter& p : parameters) {
       if (p.key != "cycle") {
-        throw UsageError(file.string() + ": [sweep] " + p.key +
-                         ": a sweep has either explicit points or swept lists, not both");
+        throw RunError(file.string() + ": [sweep] " + p.key +
+                       ": a sweep has either explicit points or swept lists, not both");
       }
     }
   }
   if (parameters.empty() && explicit_points.empty()) {
-    throw UsageError(file.string() + ": [sweep] sweeps nothing: give a list, a range or points");
+    throw RunError(file.string() + ": [sweep] sweeps nothing: give a list, a range or points");
   }
 
   // Every swept key must be the problem's (or the run file's) parameter.
@@ -193,18 +193,18 @@ SweepPlan SweepPlan::Load(const std::filesystem::path& file, int64_t max_points)
     try {
       problem = problems::MakeProblem(plan.problem_);
     } catch (const problems::ConfigError& e) {
-      throw UsageError(file.string() + ": " + e.what());
+      throw RunError(file.string() + ": " + e.what());
     }
     controllers::ControllerSettings settings = RunFileRegistry().DefaultSettings();
     const problems::ParameterSet known = RunParameters(values, *problem, &settings);
     auto check = [&](const std::string& key) {
       if (key == "run.problem" || key == "run.command") {
-        throw UsageError(file.string() + ": [sweep] " + key + ": one sweep is one problem's");
+        throw RunError(file.string() + ": [sweep] " + key + ": one sweep is one problem's");
       }
       if (!known.Has(key)) {
-        throw UsageError(file.string() + ": [sweep] " + key + ": the problem " + plan.problem_ +
-                         " has no parameter " + key + " (dpem info " + plan.problem_ +
-                         " --run-file lists them)");
+        throw RunError(file.string() + ": [sweep] " + key + ": the problem " + plan.problem_ +
+                       " has no parameter " + key + " (dpem info " + plan.problem_ +
+                       " --run-file lists them)");
       }
     };
     for (const SweepParameter& p : parameters) check(p.key);
@@ -230,7 +230,7 @@ SweepPlan SweepPlan::Load(const std::filesystem::path& file, int64_t max_points)
     std::ostringstream s;
     s << file.string() << ": [sweep] has " << count << " points, more than " << max_points
       << " (pass --yes to run them all)";
-    throw UsageError(s.str());
+    throw RunError(s.str());
   }
   const auto n = static_cast<int64_t>(count);
   const int64_t per_block =
@@ -273,4 +273,4 @@ std::string SweepPlan::PointToml(int64_t i) const {
   return s.str();
 }
 
-}  // namespace dpem::cli
+}  // namespace dpem::study

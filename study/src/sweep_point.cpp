@@ -1,20 +1,19 @@
-#include "sweep_point.hpp"
+#include "dpem/study/sweep_point.hpp"
 
 #include <toml++/toml.h>
 
 #include <chrono>
 #include <cmath>
 
-#include "cli.hpp"
-#include "commands.hpp"
 #include "dpem/controllers/compare.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
-#include "interrupt.hpp"
-#include "run_file.hpp"
+#include "dpem/study/assemble.hpp"
+#include "dpem/study/run_error.hpp"
+#include "dpem/study/run_file.hpp"
 
-namespace dpem::cli {
+namespace dpem::study {
 
 namespace {
 
@@ -54,18 +53,19 @@ void SetFigures(const problems::Summary& s, nlohmann::json* row) {
 // [run] command = "compare": DP's figures as a solve's, and each controller's under
 // "controllers" (status, SOC-corrected fuel, gap to DP), as `dpem compare` computes them.
 void Compared(RunFile& run, const models::Cycle& cycle, const dp::Problem& dp_problem,
-              const dp::Options& options, nlohmann::json* row) {
+              const dp::Options& options, const std::function<void()>& stop_check,
+              nlohmann::json* row) {
   namespace ctl = controllers;
   const ctl::ControllerRegistry registry = CompareRegistry(run.values.train_cycles);
   const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(*run.problem, dp_problem);
   std::vector<std::string> names = ctl::SplitNames(run.values.controllers);
   if (names.empty()) names = registry.NamesFor(offered);
   if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
-    throw UsageError("[run] controllers: " + bad);
+    throw RunError("[run] controllers: " + bad);
   }
   ctl::ControllerContext context =
       ctl::MakeContext(*run.problem, cycle, dp_problem, options, run.settings);
-  context.check_interrupt = [] { ThrowIfInterrupted("the shooting of a controller's factor"); };
+  context.check_interrupt = stop_check;
   ctl::CompareOptions compare_options;
   compare_options.soc_valuation =
       run.values.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp;
@@ -89,7 +89,8 @@ void Compared(RunFile& run, const models::Cycle& cycle, const dp::Problem& dp_pr
 }  // namespace
 
 nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
-                          const std::filesystem::path& folder) {
+                          const std::filesystem::path& folder,
+                          const std::function<void()>& stop_check) {
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json row = nlohmann::json::object();
   row["point"] = i;
@@ -105,12 +106,12 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
     const models::Cycle cycle = LoadCycle(cycle_spec);
     dp::Options options = run.values.solver.ApplyTo(run.problem->DefaultOptions());
     options.num_threads = threads;
-    options.progress = CheckSweep;  // a signal stops the point at its next stage
-    if (const std::string bad = options.Validate(); !bad.empty()) throw UsageError(bad);
+    if (stop_check) options.progress = [&stop_check](int, int) { stop_check(); };
+    if (const std::string bad = options.Validate(); !bad.empty()) throw RunError(bad);
     const problems::GridSettings grids{run.values.state_points, run.values.input_points};
     const dp::Problem dp_problem = BuildOrThrow(*run.problem, cycle, grids);
     if (run.values.command == "compare") {
-      Compared(run, cycle, dp_problem, options, &row);
+      Compared(run, cycle, dp_problem, options, stop_check, &row);
       row[kSweepTimingKey] = Elapsed(start);
       return row;
     }
@@ -128,7 +129,7 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
           folder / "run.toml",
           ResolvedRunToml(run.values, *run.problem, cycle_spec, options, nullptr));
     }
-  } catch (const Interrupted&) {
+  } catch (const RunStopped&) {
     throw;  // the sweep's, not the point's
   } catch (const std::exception& e) {
     // A bad value, an unreadable map, an internal fault: this point's, the sweep goes on.
@@ -144,4 +145,4 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
   return row;
 }
 
-}  // namespace dpem::cli
+}  // namespace dpem::study

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace dpem::cli {
+namespace dpem::study {
 
 // One swept parameter: its key ("table.name", or "cycle") and its values as TOML literals.
 struct SweepParameter {
@@ -27,7 +27,7 @@ struct SweepParameter {
 
 class SweepPlan {
  public:
-  // Reads FILE: UsageError naming the file and key for a bad [sweep] (no parameters, an empty
+  // Reads FILE: RunError naming the file and key for a bad [sweep] (no parameters, an empty
   // list or range, a step of zero or of the wrong sign, a parameter the problem does not have,
   // more than max_points points).
   static SweepPlan Load(const std::filesystem::path& file, int64_t max_points);
@@ -56,4 +56,4 @@ class SweepPlan {
 // The largest sweep run without --yes.
 inline constexpr int64_t kSweepPointsWithoutYes = 1000000;
 
-}  // namespace dpem::cli
+}  // namespace dpem::study
