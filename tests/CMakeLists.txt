@@ -12,9 +12,12 @@ set(DPEM_TEST_DATA_DIR "${DPEM_DEFAULT_DATA_DIR}")
 # keeps the runtime, but the test files (gtest, Eigen and the reference computations, two thirds
 # of the build) compile in half the time, which keeps CI within its budget.
 option(DPEM_INSTRUMENT_TESTS "Compile the tests' own code with the sanitizers of CMAKE_CXX_FLAGS" ON)
+# Eigen picks its allocator by __SANITIZE_ADDRESS__: the uninstrumented code must pick the
+# instrumented libraries' one (else memory allocated inline in one is freed by the other's free).
 function(dpem_test_code target)
   if(NOT DPEM_INSTRUMENT_TESTS)
     target_compile_options(${target} PRIVATE -fno-sanitize=all)
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=0)
   endif()
 endfunction()
 
