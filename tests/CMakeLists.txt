@@ -72,7 +72,9 @@ function(dpem_add_unoptimized_kernel_tests folder)
 endfunction()
 
 dpem_add_test_folder(dp dpem::dp)
-dpem_add_unoptimized_kernel_tests(dp FILTER "*" KERNELS
+# (Less the two slowest, 50 s at -O0 between them; the others reach every kernel.)
+dpem_add_unoptimized_kernel_tests(dp
+  FILTER "-Consistency.NdFastPathEqualsTheGeneralCodeBitwise:LevelSetConvergence.*" KERNELS
   dp/src/uniform_kernel.cpp dp/src/bilinear_kernel.cpp dp/src/nd_shift_kernel.cpp
   dp/src/nd_kernel.cpp)
 if(TARGET dpem::models)
