@@ -9,7 +9,4 @@ preset="${1:-release}"
 if [[ -f build/$preset/CMakeCache.txt ]]; then generator=(); else generator=(-G Ninja); fi
 cmake --preset "$preset" "${generator[@]}"
 cmake --build --preset "$preset" --parallel "$(nproc)"
-# Tests run side by side, each solve with every core: OpenMP threads that spin while they wait
-# would take the cores from the other test (a 20 s test took 270 s so); passive ones sleep.
-export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 ctest --preset "$preset" --parallel "$(nproc)"
