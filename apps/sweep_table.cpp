@@ -56,6 +56,18 @@ std::string Cell(const nlohmann::json& v) {
   return v.dump();
 }
 
+// The keys of every row's `field` object, in order of first appearance.
+std::vector<std::string> NamesInOrder(const std::vector<nlohmann::json>& rows, const char* field) {
+  std::vector<std::string> names;
+  for (const nlohmann::json& row : rows) {
+    if (!row.contains(field)) continue;
+    for (const auto& [name, value] : row[field].items()) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  return names;
+}
+
 }  // namespace
 
 SweepJournal::SweepJournal(const std::filesystem::path& out, const SweepPlan& plan, bool resume)
@@ -131,22 +143,8 @@ void SweepJournal::Finish() {
 }
 
 std::string SweepTableCsv(const SweepPlan& plan, const std::vector<nlohmann::json>& rows) {
-  std::vector<std::string> states;  // every final state's name, in order of first appearance
-  for (const nlohmann::json& row : rows) {
-    if (!row.contains("final_state")) continue;
-    for (const auto& [name, value] : row["final_state"].items()) {
-      if (std::find(states.begin(), states.end(), name) == states.end()) states.push_back(name);
-    }
-  }
-  std::vector<std::string> controllers;  // a comparison's controllers, in order of appearance
-  for (const nlohmann::json& row : rows) {
-    if (!row.contains("controllers")) continue;
-    for (const auto& [name, value] : row["controllers"].items()) {
-      if (std::find(controllers.begin(), controllers.end(), name) == controllers.end()) {
-        controllers.push_back(name);
-      }
-    }
-  }
+  const std::vector<std::string> states = NamesInOrder(rows, "final_state");
+  const std::vector<std::string> controllers = NamesInOrder(rows, "controllers");
   const char* const fuel[] = {"fuel_kg", "fuel_l_per_100km", "soc_corrected_fuel_kg",
                               "soc_corrected_fuel_l_per_100km"};
   std::ostringstream s;
