@@ -124,7 +124,8 @@ void Battery::Resistance(const ConstArrayRef& discharge_resistance,
 
 void Battery::SocRate(const ConstArrayRef& current, ArrayRef soc_rate) const {
   const double eta = parameters_.coulombic_efficiency;
-  soc_rate = -(current < 0.0).select(eta * current, current) / parameters_.capacity;
+  // A multiplication, not a division, per pair: see detail/internal_resistance.hpp.
+  soc_rate = (current < 0.0).select(eta * current, current) * (-1.0 / parameters_.capacity);
 }
 
 void Battery::NextSoc(const ConstArrayRef& soc, const ConstArrayRef& current, double h,
