@@ -119,6 +119,25 @@ TEST(Battery, ZeroResistanceIsIdealSource) {
   EXPECT_TRUE(feasible.all());
 }
 
+TEST(Battery, SmallPowersKeepTheCurrentToAbsolutePrecision) {
+  // The current is computed in the book's form, (U - sqrt(U^2 - 4 R P)) / (2 R), which cancels at
+  // small |P|: the absolute error stays near ulp(U) / (2 R). Reference: the same root in the form
+  // without cancellation, 2 P / (U + sqrt(U^2 - 4 R P)), in long double.
+  const double ocv = 300.0, r = 0.65;
+  const Battery b(Constant(ocv, r));
+  const Array power = Values({0.0, 1e-6, 1e-3, 1.0, -1.0, 1e3, -1e3, 3e4});
+  Array current(power.size());
+  Mask feasible(power.size());
+  b.Current(ocv, r, r, power, current, feasible);
+  EXPECT_EQ(current(0), 0.0);  // sqrt(U * U) == U exactly
+  for (Eigen::Index i = 0; i < power.size(); ++i) {
+    const long double p = power(i);
+    const long double reference = 2.0L * p / (ocv + std::sqrt(ocv * 1.0L * ocv - 4.0L * r * p));
+    EXPECT_NEAR(current(i), static_cast<double>(reference), 1e-12) << "P = " << power(i);
+    EXPECT_TRUE(feasible(i));
+  }
+}
+
 TEST(Battery, SocUpdateAppliesCoulombicEfficiencyWhenCharging) {
   BatteryParameters p = Constant(300.0, 0.65);
   p.capacity = AmpereHours(6.0);  // 21600 A s
