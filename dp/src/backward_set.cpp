@@ -32,38 +32,38 @@ struct alignas(64) Workspace {
       : minimizer(problem, options) {
     const int n = problem.grid.dims();
     const auto cap = static_cast<std::size_t>(capacity);
-    x.assign(static_cast<std::size_t>(n), std::vector<double>(cap));
+    if (problem.model->reads_pair_states()) {
+      x.assign(static_cast<std::size_t>(n), std::vector<double>(cap));
+    }
     x_next.assign(static_cast<std::size_t>(n), std::vector<double>(cap));
     cost.resize(cap);
     feasible.resize(cap);
     node_values.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
-      x_ptrs.push_back(x[static_cast<std::size_t>(i)].data());
+      if (!x.empty()) x_ptrs.push_back(x[static_cast<std::size_t>(i)].data());
       x_next_ptrs.push_back(x_next[static_cast<std::size_t>(i)].data());
     }
-    const int num_prepared = problem.model->num_node_values();
-    if (num_prepared > 0) {
-      block_states.assign(static_cast<std::size_t>(n),
-                          std::vector<double>(static_cast<std::size_t>(states)));
-      for (auto& v : block_states) block_state_ptrs.push_back(v.data());
-      prepared.resize(static_cast<std::size_t>(num_prepared * states));
-    }
+    block_states.assign(static_cast<std::size_t>(n),
+                        std::vector<double>(static_cast<std::size_t>(states)));
+    for (auto& v : block_states) block_state_ptrs.push_back(v.data());
+    prepared.resize(static_cast<std::size_t>(problem.model->num_node_values() * states));
   }
 
   static int64_t Bytes(const Problem& problem, int64_t states, int64_t capacity) {
-    const int dims = problem.grid.dims();
+    const int64_t dims = problem.grid.dims();
+    const int64_t pair_states = problem.model->reads_pair_states() ? dims : 0;
     const int num_prepared = problem.model->num_node_values();
-    return capacity * (static_cast<int64_t>(2 * dims + 1) * 8 + 1) +
-           (num_prepared > 0 ? states * (dims + num_prepared) * 8 : 0);
+    return capacity * ((pair_states + dims + 1) * 8 + 1) + states * (dims + num_prepared) * 8;
   }
 
-  std::vector<std::vector<double>> x, x_next;
+  std::vector<std::vector<double>> x, x_next;  // x: none unless the model reads pair states
   std::vector<double> cost;
   std::vector<uint8_t> feasible;
   std::vector<double> node_values;  // one point's state
   std::vector<const double*> x_ptrs;
   std::vector<double*> x_next_ptrs;
-  // Model::PrepareNodes: the block's states once each, and what the model computed for them.
+  // The block's states once each (PairSet::group_states, Model::PrepareNodes), and what
+  // PrepareNodes computed for them.
   std::vector<std::vector<double>> block_states;
   std::vector<const double*> block_state_ptrs;
   std::vector<double> prepared;
@@ -293,28 +293,27 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
             pairs += size;
             continue;
           }
+          const bool pair_states = !ws.x.empty();
           for (int64_t s = 0; s < count; ++s) {
             stage_points.Values(k, first + s, ws.node_values.data());
             for (int i = 0; i < dims; ++i) {
-              std::fill_n(ws.x[static_cast<std::size_t>(i)].data() + s * nu, nu,
-                          ws.node_values[static_cast<std::size_t>(i)]);
+              const double value = ws.node_values[static_cast<std::size_t>(i)];
+              ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] = value;
+              if (pair_states) {
+                std::fill_n(ws.x[static_cast<std::size_t>(i)].data() + s * nu, nu, value);
+              }
             }
           }
           std::fill_n(ws.feasible.data(), size, uint8_t{1});
           PairSet set = inputs.Pairs(size, count);
+          set.group_states = ws.block_state_ptrs.data();
           if (!ws.prepared.empty()) {
-            for (int i = 0; i < dims; ++i) {
-              for (int64_t s = 0; s < count; ++s) {
-                ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] =
-                    ws.x[static_cast<std::size_t>(i)][static_cast<std::size_t>(s * nu)];
-              }
-            }
             model.PrepareNodes(stage, StateSet{count, ws.block_state_ptrs.data()},
                                ws.prepared.data());
             set.node_values = ws.prepared.data();
             set.node_values_stride = count;
           }
-          set.x = ws.x_ptrs.data();
+          set.x = pair_states ? ws.x_ptrs.data() : nullptr;
           set.x_next = ws.x_next_ptrs.data();
           set.cost = ws.cost.data();
           set.feasible = ws.feasible.data();

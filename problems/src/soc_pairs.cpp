@@ -92,7 +92,12 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   const double* fuel = pairs.stage_values + kFuel * stride;
   const double* feasible = pairs.stage_values + kFeasible * stride;
   const int32_t* index = pairs.input_index;
-  const double* soc = pairs.x[0];
+  // Per pair where the caller gives the pairs' states, else (Model::reads_pair_states) the
+  // group's.
+  const double* soc = pairs.x != nullptr ? pairs.x[0] : nullptr;
+  auto soc_of_pair = [&](int64_t p) {
+    return soc != nullptr ? soc[p] : pairs.group_state(0, p / pairs.num_set_inputs);
+  };
   double* soc_next = pairs.x_next[0];
   if (constant_battery && pairs.num_set_inputs == stride) {
     // Groups run through the combinations in order: contiguous loops the compiler vectorizes,
@@ -104,7 +109,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
     for (int64_t g = 0; g < pairs.num_set_states; ++g) {
       const int64_t base = g * stride;
       double* __restrict next = soc_next + base;
-      const double x = soc[base];
+      const double x = pairs.group_state(0, g);
       for (int64_t j = 0; j < stride; ++j) next[j] = x + first[j];
       std::copy_n(fuel, stride, pairs.cost + base);
       std::copy_n(ok_bytes, stride, pairs.feasible + base);
@@ -112,7 +117,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   } else if (constant_battery) {
     for (int64_t p = 0; p < pairs.size; ++p) {
       const int32_t i = index[p];
-      soc_next[p] = soc[p] + first[i];
+      soc_next[p] = soc_of_pair(p) + first[i];
       pairs.cost[p] = fuel[i];
       pairs.feasible[p] = feasible[i] != 0.0;
     }
@@ -142,15 +147,16 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
       for (int64_t g = 0; g < pairs.num_set_states; ++g) {
         const int64_t base = g * group;
         double ocv, r_dis, r_chg;
-        terms(g, soc[base], &ocv, &r_dis, &r_chg);
-        SocGroup(b, stage.h, soc[base], ocv, r_dis, r_chg, first, fuel, ok_bytes, group,
-                 soc_next + base, pairs.cost + base, pairs.feasible + base);
+        const double x = pairs.group_state(0, g);
+        terms(g, x, &ocv, &r_dis, &r_chg);
+        SocGroup(b, stage.h, x, ocv, r_dis, r_chg, first, fuel, ok_bytes, group, soc_next + base,
+                 pairs.cost + base, pairs.feasible + base);
       }
       return;
     }
     for (int64_t g = 0; g < pairs.num_set_states; ++g) {
       const int64_t base = g * group;
-      const double x = soc[base];
+      const double x = pairs.group_state(0, g);
       for (int64_t j = 0; j < group; ++j) s.power(j) = first[index[base + j]];
       double ocv, r_dis, r_chg;
       terms(g, x, &ocv, &r_dis, &r_chg);
@@ -159,7 +165,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
       for (int64_t j = 0; j < group; ++j) {
         const int64_t p = base + j;
         const int32_t i = index[p];
-        soc_next[p] = soc[p] + stage.h * s.soc_rate(j);
+        soc_next[p] = x + stage.h * s.soc_rate(j);
         pairs.cost[p] = fuel[i];
         pairs.feasible[p] = feasible[i] != 0.0 && s.feasible(j);
       }

@@ -43,9 +43,15 @@ class TwoTankModel final : public dp::Model {
 // TwoTankModel with its state-only part, the outflow 0.3 sqrt(x0), in Model::PrepareNodes when
 // `hook` is set (the same expression, read back per group): results must be bitwise those of the
 // per-pair model.
+//
+// With `group_states` the model also reads its states once per group (PairSet::group_state) and
+// says so (reads_pair_states() false): the backward sweep then passes x = null, counted in
+// null_state_calls.
 class NodeTankModel final : public dp::Model {
  public:
-  explicit NodeTankModel(bool hook) : hook_(hook) {}
+  explicit NodeTankModel(bool hook, bool group_states = false)
+      : hook_(hook), group_states_(group_states) {}
+  bool reads_pair_states() const override { return !group_states_; }
   int num_states() const override { return 2; }
   int num_inputs() const override { return 2; }
   std::vector<std::string> signal_names() const override { return inner_.signal_names(); }
@@ -60,10 +66,13 @@ class NodeTankModel final : public dp::Model {
     for (int64_t s = 0; s < states.size; ++s) node_values[s] = Outflow(states.x[0][s]);
   }
   void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
+    if (p.x == nullptr) ++null_state_calls;
     for (int64_t i = 0; i < p.size; ++i) {
       const double flow = p.stage_value(0, i);
-      const double x0 = p.x[0][i], x1 = p.x[1][i];
-      const double out = hook_ ? p.node_value(0, i / p.num_set_inputs) : Outflow(x0);
+      const int64_t group = i / p.num_set_inputs;
+      const double x0 = group_states_ ? p.group_state(0, group) : p.x[0][i];
+      const double x1 = group_states_ ? p.group_state(1, group) : p.x[1][i];
+      const double out = hook_ ? p.node_value(0, group) : Outflow(x0);
       p.x_next[0][i] = x0 + s.h * (flow - out);
       p.x_next[1][i] = x1 + s.h * (out - 0.2 * p.u[1][i]);
       p.cost[i] =
@@ -74,10 +83,12 @@ class NodeTankModel final : public dp::Model {
     }
   }
   mutable std::atomic<int64_t> prepared_states{0};  // by PrepareNodes, from any thread
+  mutable std::atomic<int64_t> null_state_calls{0};
 
  private:
   static double Outflow(double x0) { return 0.3 * std::sqrt(std::max(x0, 0.0)); }
   bool hook_;
+  bool group_states_;
   TwoTankModel inner_;
 };
 
@@ -302,6 +313,45 @@ TEST(Consistency, NodeValuesGiveTheResultsOfPerPairWorkBitwise) {
         dp::Options scalar = o;
         scalar.implementation = dp::Implementation::kScalar;
         ExpectIdentical(without, dp::Solve(NodeSoc(true), scalar));
+      }
+    }
+  }
+}
+
+TEST(Consistency, GroupStatesGiveTheResultsOfPairStatesBitwise) {
+  // A model that reads its states once per group, and says so, gets no per-pair states from the
+  // backward sweep (and its states from every other caller): the results are bitwise those of
+  // the same model reading x per pair, on every implementation, thread count, block size and
+  // boundary method, with and without node values.
+  for (bool hook : {false, true}) {
+    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+      for (auto implementation : {dp::Implementation::kSet, dp::Implementation::kScalar}) {
+        for (int threads : {1, 2}) {
+          for (int64_t block : {1, 33, 8192}) {
+            dp::Options o;
+            o.store_cost_to_go = true;
+            o.boundary = boundary;
+            o.implementation = implementation;
+            o.num_threads = threads;
+            o.min_pairs_per_thread = 0;
+            o.block_pairs = block;
+            o.forward = dp::ForwardMode::kReoptimize;
+            SCOPED_TRACE(std::string(dp::ToString(boundary)) + " threads " +
+                         std::to_string(threads) + " block " + std::to_string(block) +
+                         (hook ? " node values" : ""));
+            dp::Problem per_pair = TwoTanks(), per_group = TwoTanks();
+            per_pair.model = std::make_shared<NodeTankModel>(hook, false);
+            auto group_model = std::make_shared<NodeTankModel>(hook, true);
+            per_group.model = group_model;
+            ExpectIdentical(dp::Solve(per_pair, o), dp::Solve(per_group, o));
+            // The set implementation's sweep is where the per-pair states are left out.
+            if (implementation == dp::Implementation::kSet) {
+              EXPECT_GT(group_model->null_state_calls.load(), 0);
+            } else {
+              EXPECT_EQ(group_model->null_state_calls.load(), 0);
+            }
+          }
+        }
       }
     }
   }

@@ -27,6 +27,7 @@ class MinimizationModel final : public Model {
     inner_->PrepareStage(stage, inputs, stage_values);
   }
   int num_node_values() const override { return inner_->num_node_values(); }
+  bool reads_pair_states() const override { return inner_->reads_pair_states(); }
   void PrepareNodes(const Stage& stage, const StateSet& states,
                     double* node_values) const override {
     inner_->PrepareNodes(stage, states, node_values);

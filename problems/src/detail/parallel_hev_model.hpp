@@ -49,6 +49,8 @@ class ParallelHevModel final : public SocShiftModel {
                   uint8_t* feasible) const override;
   // A SOC-dependent battery's OCV and resistances, once per stage and state.
   int num_node_values() const override;
+  // The SOC is read once per group (EvaluateSocPairs); the discrete states per pair.
+  bool reads_pair_states() const override { return engine_state_ || gear_state_; }
   void PrepareNodes(const dp::Stage& stage, const dp::StateSet& states,
                     double* node_values) const override;
   void Evaluate(const dp::Stage& stage, const dp::PairSet& pairs) const override;

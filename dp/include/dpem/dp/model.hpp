@@ -41,8 +41,13 @@ struct PairSet {
   int64_t num_set_states = 0;
   int64_t num_set_inputs = 0;
 
+  // x[i][p] is state i of pair p. Null only where the model's reads_pair_states() is false and
+  // group_states is given (the backward sweep then writes no per-pair states).
   const double* const* x = nullptr;
   const double* const* u = nullptr;
+  // group_states[i][g] is state i of group g, the state of all its pairs. The backward sweep
+  // gives it; other callers may leave it null (group_state() then reads x).
+  const double* const* group_states = nullptr;
   // For each pair, the index of its input in the InputSet given to Model::PrepareStage, and the
   // values PrepareStage computed: value v of input combination i is
   // stage_values[v * stage_values_stride + i].
@@ -71,6 +76,9 @@ struct PairSet {
 
   double stage_value(int v, int64_t p) const {
     return stage_values[v * stage_values_stride + input_index[p]];
+  }
+  double group_state(int i, int64_t group) const {
+    return group_states != nullptr ? group_states[i][group] : x[i][group * num_set_inputs];
   }
   double node_value(int v, int64_t group) const {
     return node_values[v * node_values_stride + group];
@@ -110,6 +118,13 @@ class Model {
                             double* /*node_values*/) const {}
 
   virtual void Evaluate(const Stage& stage, const PairSet& pairs) const = 0;
+
+  // Whether Evaluate reads the per-pair states PairSet::x. A model whose state-dependent work is
+  // all per group (through PairSet::group_state, its node values) returns false, and the backward
+  // sweep then writes no state per pair (8 bytes per pair and state, 5 % of the SOC-table
+  // battery's sweep) and passes x = null. Every other caller (the simulator, the scalar
+  // reference, the boundary line's search) still gives x.
+  virtual bool reads_pair_states() const { return true; }
 
   // Optional, for the boundary-line method: the dynamics inverted in the state. For every input
   // combination i of `inputs`, writes to x[s][i] (state s) the state from which that input reaches
@@ -152,8 +167,7 @@ class Model {
   // InverseState. Returns false, the default, where the shift does not hold.
   virtual bool StateShift(const Stage& /*stage*/, const InputSet& /*inputs*/,
                           const double* /*stage_values*/, const double* /*labels*/,
-                          double* const* /*next*/, double* /*cost*/,
-                          uint8_t* /*feasible*/) const {
+                          double* const* /*next*/, double* /*cost*/, uint8_t* /*feasible*/) const {
     return false;
   }
 };
