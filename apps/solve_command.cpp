@@ -1,14 +1,16 @@
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <system_error>
 
 #include "checkpoint_flags.hpp"
 #include "commands.hpp"
-#include "dpem/dp/auto_grid.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
+#include "dpem/study/solve_run.hpp"
 #include "interrupt.hpp"
 #include "memory_budget.hpp"
 #include "output_files.hpp"
@@ -28,81 +30,63 @@ int RunSolve(const SolveFlags& flags) {
   budget.CheckBeforeBuild(*problem, cycle, flags, options);
   std::optional<ResultFolder> out;
   if (!flags.out.empty() && !IsMatOutput(flags.out)) out.emplace(flags.out, "solve");
-  problems::GridSettings grids{flags.state_points, flags.input_points};
-  dp::Problem dp_problem = BuildOrThrow(*problem, cycle, grids);
+  study::SolveRequest request;
+  request.grids = {flags.state_points, flags.input_points};
+  request.auto_grid = flags.auto_grid;
+  request.built = std::make_shared<const dp::Problem>(BuildOrThrow(*problem, cycle, request.grids));
   ThrowIfInterrupted("building the problem");
   options.memory_limit_bytes = budget.limit();
   {
     const std::string bad = options.Validate();
     if (!bad.empty()) throw UsageError(bad);
   }
-  budget.CheckRun(dp_problem, options, 1);
+  budget.CheckRun(*request.built, options, 1);
 
-  dp::Solution solution;
-  std::string refinement_report;
+  // A refinement's solves only check for an interrupt; a single solve shows its progress, may
+  // keep a checkpoint, and says where the checkpoint is when interrupted.
+  std::optional<Progress> progress;
   if (flags.auto_grid > 0.0) {
-    dp::RefinementOptions r;
-    r.tolerance = flags.auto_grid;
-    r.initial_state_points = flags.state_points > 0 ? flags.state_points : 26;
-    r.initial_input_points = flags.input_points > 0 ? flags.input_points : 11;
-    r.solver = options;
-    r.solver.progress = CheckSweep;
-    dp::RefinementResult result = dp::RefineGrid(
-        [&](int state_points, int input_points) {
-          return BuildOrThrow(*problem, cycle, {state_points, input_points});
-        },
-        r);
-    if (result.status == dp::Status::kInvalidInput) throw UsageError(result.message);
-    refinement_report = result.Report();
-    if (!result.levels.empty()) {
-      for (auto it = result.levels.rbegin(); it != result.levels.rend(); ++it) {
-        if (it->status == dp::Status::kOptimal) {
-          grids = {it->state_points, it->input_points};
-          break;
-        }
-      }
-    }
-    dp_problem = BuildOrThrow(*problem, cycle, grids);
-    solution = std::move(result.solution);
-    if (solution.status == dp::Status::kInvalidInput && !result.levels.empty()) {
-      solution.status = result.levels.back().status;
-      solution.message = result.levels.back().message;
-    }
-    if (!flags.quiet) std::printf("automatic grid refinement\n%s\n", refinement_report.c_str());
+    options.progress = CheckSweep;
   } else {
-    Progress progress(!flags.quiet);
+    progress.emplace(!flags.quiet);
     options.progress = [&progress](int done, int total) {
-      progress.Update(done, total);
+      progress->Update(done, total);
       CheckSweep(done, total);
     };
-    SetCheckpoint(flags, *problem, dp_problem, options);
-    try {
-      solution = dp::Solve(dp_problem, options);
-    } catch (const dp::CheckpointError& e) {
-      throw UsageError(std::string("--checkpoint: ") + e.what());
-    } catch (const Interrupted&) {
-      progress.Finish();
-      if (!flags.checkpoint.empty()) {
-        std::fprintf(stderr, "dpem: the sweep is saved in %s; --resume continues it\n",
-                     CheckpointFile(flags).c_str());
+    SetCheckpoint(flags, *problem, *request.built, options);
+    request.run_long = [&](const std::function<void()>& call) {
+      try {
+        call();
+      } catch (const dp::CheckpointError& e) {
+        throw UsageError(std::string("--checkpoint: ") + e.what());
+      } catch (const Interrupted&) {
+        progress->Finish();
+        if (!flags.checkpoint.empty()) {
+          std::fprintf(stderr, "dpem: the sweep is saved in %s; --resume continues it\n",
+                       CheckpointFile(flags).c_str());
+        }
+        throw;
       }
-      throw;
-    }
-    progress.Finish();
-    if (!flags.quiet && solution.statistics.resumed_stage >= 0) {
-      std::printf("resumed the backward sweep from its checkpoint after stage %d\n",
-                  solution.statistics.resumed_stage);
-    }
+      progress->Finish();
+    };
+  }
+  request.options = options;
+  study::SolveRun solved = study::SolveBuiltin(*problem, cycle, request);
+  const dp::Solution& solution = solved.solution;
+  const problems::GridSettings& grids = solved.grids;
+  if (!flags.quiet && !solved.refinement_report.empty()) {
+    std::printf("automatic grid refinement\n%s\n", solved.refinement_report.c_str());
+  }
+  if (!flags.quiet && solution.statistics.resumed_stage >= 0) {
+    std::printf("resumed the backward sweep from its checkpoint after stage %d\n",
+                solution.statistics.resumed_stage);
   }
 
   if (solution.status == dp::Status::kTooLarge) throw OutOfMemory(solution.message);
   if (solution.status == dp::Status::kInvalidInput) throw UsageError(solution.message);
   ThrowIfInterrupted("the forward run");
-  const problems::Summary summary =
-      problems::SummarizeSolution(*problem, cycle, dp_problem, solution, grids);
-  if (!flags.quiet) std::fputs(FormatSummary(summary).c_str(), stdout);
-  nlohmann::json j = summary.ToJson();
-  if (!refinement_report.empty()) j["options"]["auto_grid_tolerance"] = flags.auto_grid;
+  if (!flags.quiet) std::fputs(FormatSummary(solved.summary).c_str(), stdout);
+  nlohmann::json& j = solved.summary_json;
   if (!flags.checkpoint.empty()) {
     const int resumed = solution.statistics.resumed_stage;
     j["checkpoint"] = {{"file", CheckpointFile(flags)},

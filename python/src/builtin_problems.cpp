@@ -5,13 +5,14 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <functional>
 #include <memory>
 
 #include "bindings.hpp"
 #include "builtin_problem.hpp"
-#include "dpem/dp/auto_grid.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
 #include "dpem/problems/summary.hpp"
+#include "dpem/study/solve_run.hpp"
 #include "engine_map.hpp"
 #include "numpy_convert.hpp"
 #include "options_convert.hpp"
@@ -31,59 +32,37 @@ namespace {
 std::shared_ptr<SolveRecord> Solve(const BuiltinProblem& bp, const models::Cycle& cycle,
                                    int state_points, int input_points, const py::dict& values,
                                    double auto_grid, py::object progress) {
-  problems::GridSettings grids{state_points, input_points};
   const problems::PowertrainProblem& problem = *bp.problem;
-  auto dp_problem = std::make_shared<dp::Problem>(problem.Build(cycle, grids));
-  dp::Options options = BuiltinOptions(problem, values);
+  study::SolveRequest request;
+  request.grids = {state_points, input_points};
+  request.auto_grid = auto_grid;
+  request.options = BuiltinOptions(problem, values);
   // The parameters, which the solver's fingerprint of a checkpoint cannot see.
-  if (!options.checkpoint.path.empty()) {
-    options.checkpoint.run_key += "\n" + bp.problem->name() + "\n" + bp.problem->Parameters().ToToml();
+  if (!request.options.checkpoint.path.empty()) {
+    request.options.checkpoint.run_key +=
+        "\n" + bp.problem->name() + "\n" + bp.problem->Parameters().ToToml();
+  }
+  // A refinement's solves report no progress, as on the command line.
+  if (auto_grid <= 0.0) request.options.progress = PythonProgress(progress);
+  request.run_long = [](const std::function<void()>& call) {
+    py::gil_scoped_release release;
+    call();
+  };
+  study::SolveRun run = study::SolveBuiltin(problem, cycle, request);
+  run.solution.options.progress = nullptr;  // its handle was valid only during the solve
+  if (run.solution.status == dp::Status::kInvalidInput) throw py::value_error(run.solution.message);
+  if (run.solution.status == dp::Status::kTooLarge) {
+    PyErr_SetString(PyExc_MemoryError, run.solution.message.c_str());
+    throw py::error_already_set();
   }
   auto record = std::make_shared<SolveRecord>();
-  if (auto_grid > 0.0) {
-    dp::RefinementOptions r;
-    r.tolerance = auto_grid;
-    r.initial_state_points = state_points > 0 ? state_points : 26;
-    r.initial_input_points = input_points > 0 ? input_points : 11;
-    r.solver = options;
-    dp::RefinementResult result;
-    {
-      py::gil_scoped_release release;
-      result = dp::RefineGrid([&](int sp, int ip) { return problem.Build(cycle, {sp, ip}); }, r);
-    }
-    if (result.status == dp::Status::kInvalidInput) throw py::value_error(result.message);
-    for (auto it = result.levels.rbegin(); it != result.levels.rend(); ++it) {
-      if (it->status == dp::Status::kOptimal) {
-        grids = {it->state_points, it->input_points};
-        break;
-      }
-    }
-    dp_problem = std::make_shared<dp::Problem>(problem.Build(cycle, grids));
-    record->solution = std::move(result.solution);
-    if (record->solution.status == dp::Status::kInvalidInput && !result.levels.empty()) {
-      record->solution.status = result.levels.back().status;
-      record->solution.message = result.levels.back().message;
-    }
-    record->refinement_report = result.Report();
-    if (record->solution.status == dp::Status::kInvalidInput) {
-      throw py::value_error(record->solution.message);
-    }
-    if (record->solution.status == dp::Status::kTooLarge) {
-      PyErr_SetString(PyExc_MemoryError, record->solution.message.c_str());
-      throw py::error_already_set();
-    }
-  } else {
-    record->solution = SolveReleasingGil(*dp_problem, options, progress);
-  }
-  record->problem = dp_problem;
+  record->solution = std::move(run.solution);
+  record->problem = run.problem;
   record->powertrain = bp.problem;
   record->cycle = cycle;
   record->terminal_cost = record->solution.cost - record->solution.trajectory.stage_cost.sum();
-  const problems::Summary summary =
-      problems::SummarizeSolution(problem, cycle, *dp_problem, record->solution, grids);
-  record->summary = summary.ToJson();
-  // As `dpem solve --out` writes it.
-  if (auto_grid > 0.0) record->summary["options"]["auto_grid_tolerance"] = auto_grid;
+  record->refinement_report = std::move(run.refinement_report);
+  record->summary = std::move(run.summary_json);
   return record;
 }
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "dpem/controllers/compare.hpp"
 #include "dpem/dp/solver.hpp"
@@ -12,6 +13,7 @@
 #include "dpem/study/assemble.hpp"
 #include "dpem/study/run_error.hpp"
 #include "dpem/study/run_file.hpp"
+#include "dpem/study/solve_run.hpp"
 
 namespace dpem::study {
 
@@ -109,21 +111,23 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
     if (stop_check) options.progress = [&stop_check](int, int) { stop_check(); };
     if (const std::string bad = options.Validate(); !bad.empty()) throw RunError(bad);
     const problems::GridSettings grids{run.values.state_points, run.values.input_points};
-    const dp::Problem dp_problem = BuildOrThrow(*run.problem, cycle, grids);
+    auto dp_problem = std::make_shared<const dp::Problem>(BuildOrThrow(*run.problem, cycle, grids));
     if (run.values.command == "compare") {
-      Compared(run, cycle, dp_problem, options, stop_check, &row);
+      Compared(run, cycle, *dp_problem, options, stop_check, &row);
       row[kSweepTimingKey] = Elapsed(start);
       return row;
     }
-    const dp::Solution solution = dp::Solve(dp_problem, options);
-    const problems::Summary s =
-        problems::SummarizeSolution(*run.problem, cycle, dp_problem, solution, grids);
-    SetFigures(s, &row);
+    SolveRequest request;
+    request.grids = grids;
+    request.options = options;
+    request.built = dp_problem;
+    const SolveRun solved = SolveBuiltin(*run.problem, cycle, request);
+    SetFigures(solved.summary, &row);
     if (!folder.empty()) {
-      problems::WriteFileAtomically(folder / "summary.json", s.ToJson().dump(2) + "\n");
-      if (dp::HasTrajectory(solution.status)) {
+      problems::WriteFileAtomically(folder / "summary.json", solved.summary_json.dump(2) + "\n");
+      if (dp::HasTrajectory(solved.solution.status)) {
         problems::WriteFileAtomically(folder / "trajectory.csv",
-                                      problems::TrajectoryCsv(cycle, solution.trajectory));
+                                      problems::TrajectoryCsv(cycle, solved.solution.trajectory));
       }
       problems::WriteFileAtomically(
           folder / "run.toml",
