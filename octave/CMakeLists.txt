@@ -1,7 +1,15 @@
-# The Octave front end: the oct-file dpem_dpm (dpem's solver with DPM's calling convention) and
-# dpm.m, which forwards to it. Built with mkoctfile's own flags (include directories, libraries),
-# as a module linking dpem::dp; the oct-file and dpm.m end up together in the build's octave/.
+# The Octave/MATLAB front end: the MEX function dpem_dpm (dpem's solver with DPM's calling
+# convention) and dpm.m, which forwards to it. Sources on the MEX C API (src/), built for Octave
+# (target dpem_octave, when mkoctfile is found) with mkoctfile's include directories and
+# libraries, as mkoctfile --mex would, into dpem_dpm.mex beside dpm.m in the build's octave/.
 # Added by the top level unless DPEM_WITH_OCTAVE is OFF; ON makes a missing mkoctfile an error.
+file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc")
+configure_file(dpm.m "${CMAKE_CURRENT_BINARY_DIR}/dpm.m" COPYONLY)
+
+if(DPEM_WITH_OCTAVE STREQUAL "OFF")
+  message(STATUS "dpem: the Octave front end is off (DPEM_WITH_OCTAVE=OFF)")
+  return()
+endif()
 find_program(DPEM_MKOCTFILE mkoctfile)
 if(NOT DPEM_MKOCTFILE)
   if(DPEM_WITH_OCTAVE STREQUAL "ON")
@@ -34,22 +42,27 @@ execute_process(COMMAND "${DPEM_MKOCTFILE}" --version OUTPUT_VARIABLE octave_ver
                 ERROR_VARIABLE octave_version OUTPUT_STRIP_TRAILING_WHITESPACE)
 message(STATUS "dpem: the Octave front end is built (${octave_version})")
 
-file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc")
+# The MEX file for Octave: what mkoctfile --mex does (its include directories; it adds
+# -DMEX_DEBUG, which only turns on mxAssert, unused here), linked to Octave's libraries since
+# mex_host.cc calls Octave's interpreter for the error of a model call.
 add_library(dpem_octave MODULE ${sources})
 # Octave's headers are not ours to warn about.
 target_include_directories(dpem_octave SYSTEM PRIVATE ${octave_include_dirs})
 target_link_directories(dpem_octave PRIVATE ${octave_libdir})
 target_link_libraries(dpem_octave PRIVATE dpem::dp ${octave_libs})
 set_target_properties(dpem_octave PROPERTIES
-  OUTPUT_NAME dpem_dpm PREFIX "" SUFFIX ".oct"
+  OUTPUT_NAME dpem_dpm PREFIX "" SUFFIX ".mex"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 dpem_configure_target(dpem_octave)
-# dpm.m beside the oct-file: one folder to add to Octave's path.
-configure_file(dpm.m "${CMAKE_CURRENT_BINARY_DIR}/dpm.m" COPYONLY)
+# Before the MEX port this folder held dpem_dpm.oct, which Octave would load ahead of the .mex:
+# a build tree from then must not keep running the old front end.
+file(REMOVE "${CMAKE_CURRENT_BINARY_DIR}/dpem_dpm.oct")
 set(DPEM_OCTAVE_DIR "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
 set(DPEM_OCTAVE_BUILT ON PARENT_SCOPE)
 if(DPEM_INSTALL)
-  # Both in one folder (arch-specific, as the oct-file is): addpath('PREFIX/lib/dpem/octave').
+  # Both in one folder (arch-specific, as the MEX file is): addpath('PREFIX/lib/dpem/octave').
   install(TARGETS dpem_octave LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/dpem/octave")
   install(FILES dpm.m DESTINATION "${CMAKE_INSTALL_LIBDIR}/dpem/octave")
+  # An older install's oct-file would shadow the MEX file there too.
+  install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/dpem/octave/dpem_dpm.oct\")")
 endif()

@@ -6,9 +6,10 @@
 %     octave-cli --no-init-file --path build/octave --path octave/bench octave/bench/hev_share.m
 %
 % Optional: NX, NU, STAGES, REPEAT in the environment (201, 201, 600, 3). Prints a table; each
-% figure is the fastest of REPEAT runs. "dpem s" is the solve without the model's own time; the
-% adapter's copies of the pairs into Octave arrays and of the outputs back ("copies s") are part
-% of it.
+% figure is the fastest of REPEAT runs. "model s" is the time inside mexCallMATLAB: the model and
+% Octave's conversion of its arguments and results between mxArrays and Octave values. "dpem s"
+% is the rest of the solve; the adapter's copies of the pairs into mxArrays and of the outputs
+% back ("copies s") are part of it.
 1;
 
 function v = env_number(name, default)

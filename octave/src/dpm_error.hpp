@@ -1,6 +1,6 @@
 // The one error type of the dpm front end: a message that already names what is wrong (the
-// field, the option, the stage), turned into an Octave error at the oct-file's boundary, so
-// that bad input never takes Octave down.
+// field, the option, the stage), turned into an Octave or MATLAB error (mexErrMsgIdAndTxt) at
+// the MEX function's boundary, so that bad input never takes the host down.
 #pragma once
 
 #include <stdexcept>

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "dpm_error.hpp"
-#include "octave_values.hpp"
+#include "mx_values.hpp"
 
 namespace dpem::dpm {
 
@@ -46,7 +46,7 @@ dp::Boundary ParseBoundary(const std::string& method, const std::string& name) {
 }
 
 template <class E>
-E ParseSpelling(const octave_value& value, const std::string& name) {
+E ParseSpelling(const mxArray* value, const std::string& name) {
   const std::string s = Text(value, name);
   const std::optional<E> e = dp::FromString<E>(s);
   if (!e) throw DpmError(name + ": expected " + dp::Choices<E>() + ", got '" + s + "'");
@@ -55,30 +55,33 @@ E ParseSpelling(const octave_value& value, const std::string& name) {
 
 }  // namespace
 
-octave_scalar_map DefaultOptions() {
-  octave_scalar_map o;
-  o.assign("Waitbar", "off");
-  o.assign("Verbose", "on");
-  o.assign("Warnings", "on");
-  o.assign("SaveMap", "on");
-  o.assign("MyInf", 1e4);
-  o.assign("Minimize", 1.0);
-  o.assign("BoundaryMethod", "none");
-  return o;
+MxPtr DefaultOptions() {
+  StructBuilder o;
+  o.Set("Waitbar", String("off"));
+  o.Set("Verbose", String("on"));
+  o.Set("Warnings", String("on"));
+  o.Set("SaveMap", String("on"));
+  o.Set("MyInf", Double(1e4));
+  o.Set("Minimize", Double(1.0));
+  o.Set("BoundaryMethod", String("none"));
+  return o.Release();
 }
 
-DpmOptions ParseOptions(const octave_value& value) {
+DpmOptions ParseOptions(const mxArray* value) {
   // [] stands for DPM's defaults.
-  const octave_scalar_map o =
-      value.isempty() && !value.isstruct() ? DefaultOptions() : Struct(value, "options");
+  const MxPtr defaults = DefaultOptions();
+  const mxArray* o = value != nullptr && mxIsEmpty(value) && !mxIsStruct(value)
+                         ? defaults.get()
+                         : Struct(value, "options");
   RejectUnknownFields(o, "options", KnownOptions(), "unsupported option");
-  const auto has = [&](const char* f) { return o.isfield(f); };
-  const auto get = [&](const char* f) { return o.getfield(f); };
+  const auto has = [&](const char* f) { return HasField(o, f); };
+  const auto get = [&](const char* f) { return GetField(o, f); };
   const auto name = [](const char* f) { return std::string("options.") + f; };
 
   DpmOptions d;
   dp::Options& s = d.solver;
-  // One thread: the model is Octave code, and Octave's interpreter runs on the calling thread only.
+  // One thread: the model is Octave or MATLAB code, whose interpreter runs on the calling thread
+  // only.
   s.num_threads = 1;
   // DPM's MyInf (1e4 unless given); InfCost is its older name.
   s.infeasible_cost = 1e4;
@@ -118,14 +121,12 @@ DpmOptions ParseOptions(const octave_value& value) {
     d.line_tolerance_absolute = tol;
   }
   if (has("gN")) {
-    const Cell g = Cells(get("gN"), name("gN"));
-    if (g.numel() < 1) throw DpmError("options.gN: expected {cost matrix}, got an empty cell");
-    if (g.numel() > 1) throw DpmError("options.gN: one cost (gN{1}) is supported, got more");
-    const octave_value g1 = g(0);
-    if (!(g1.isnumeric() || g1.islogical()) || g1.iscomplex()) {
-      throw DpmError("options.gN{1}: expected a real array");
-    }
-    d.terminal_cost = g1.array_value();
+    const std::vector<const mxArray*> g = Cells(get("gN"), name("gN"));
+    if (g.empty()) throw DpmError("options.gN: expected {cost matrix}, got an empty cell");
+    if (g.size() > 1) throw DpmError("options.gN: one cost (gN{1}) is supported, got more");
+    if (!IsRealArray(g[0])) throw DpmError("options.gN{1}: expected a real array");
+    // Any values: an infinite node cost is a way to forbid a final node.
+    d.terminal_cost = Vector(g[0], "options.gN{1}", -1, true);
     d.has_terminal_cost = true;
   }
 
@@ -155,7 +156,7 @@ DpmOptions ParseOptions(const octave_value& value) {
     s.interpolation = ParseSpelling<dp::Interpolation>(get("Interpolation"), name("Interpolation"));
   }
   if (has("BlockPairs")) {
-    const octave_value v = get("BlockPairs");
+    const mxArray* v = get("BlockPairs");
     d.block_pairs = Scalar(v, name("BlockPairs")) == 0.0 ? 0 : Count(v, name("BlockPairs"));
   }
   s.store_cost_to_go = d.save_map;

@@ -1,13 +1,14 @@
 // DPM's options struct, mapped onto dp::Options; and the struct dpm() returns.
 #pragma once
 
-#include <octave/oct.h>
-#include <octave/ov-struct.h>
+#include <mex.h>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dpem/dp/options.hpp"
+#include "mx_values.hpp"
 
 namespace dpem::dpm {
 
@@ -20,7 +21,7 @@ struct DpmOptions {
   // One character per input, 'c' continuous or 'd' discrete; empty: all continuous.
   std::string input_type;
   // gN{1}: the cost at the final time, one value per state node (empty when not given).
-  NDArray terminal_cost;
+  std::vector<double> terminal_cost;
   bool has_terminal_cost = false;
   // DPM's Tol is a state difference; dpem's line_tolerance a fraction of the grid's span, so it
   // is converted once the grid is known.
@@ -34,10 +35,10 @@ struct DpmOptions {
 
 // The options as DPM's dpm() returns them (Waitbar, Verbose, Warnings, SaveMap, MyInf, Minimize,
 // BoundaryMethod), DPM's defaults.
-octave_scalar_map DefaultOptions();
+MxPtr DefaultOptions();
 
 // Reads DPM's options (absent fields take DPM's defaults); an option that is not supported is an
 // error naming it.
-DpmOptions ParseOptions(const octave_value& options);
+DpmOptions ParseOptions(const mxArray* options);
 
 }  // namespace dpem::dpm

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "dpm_error.hpp"
-#include "octave_values.hpp"
+#include "mx_values.hpp"
 
 namespace dpem::dpm {
 
@@ -24,8 +24,7 @@ struct Bound {
   double at(int k) const { return varies ? values[static_cast<std::size_t>(k)] : values[0]; }
 };
 
-Bound ReadBound(const octave_scalar_map& s, const std::string& name, const char* field,
-                int stages) {
+Bound ReadBound(const mxArray* s, const std::string& name, const char* field, int stages) {
   const std::string full = name + "." + field;
   Bound b;
   b.values = Vector(Field(s, name, field), full);
@@ -38,9 +37,10 @@ Bound ReadBound(const octave_scalar_map& s, const std::string& name, const char*
 }
 
 // Xn{i} or Un{i}: the struct of lo and hi, lo <= hi at every stage.
-std::pair<Bound, Bound> ReadLimits(const Cell& c, const char* what, int i, int stages) {
+std::pair<Bound, Bound> ReadLimits(const std::vector<const mxArray*>& c, const char* what, int i,
+                                   int stages) {
   const std::string name = Entry(what, i);
-  const octave_scalar_map s = Struct(c(i), name);
+  const mxArray* s = Struct(c[static_cast<std::size_t>(i)], name);
   RejectUnknownFields(s, name, {"lo", "hi"});
   Bound lo = ReadBound(s, name, "lo", stages);
   Bound hi = ReadBound(s, name, "hi", stages);
@@ -59,11 +59,10 @@ dp::Axis Grid(double lo, double hi, int n, const std::string& name) {
 
 }  // namespace
 
-dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_value,
-                         DpmOptions& options) {
-  const octave_scalar_map prb = Struct(prb_value, "prb");
+dp::Problem ParseProblem(const mxArray* grd_value, const mxArray* prb_value, DpmOptions& options) {
+  const mxArray* prb = Struct(prb_value, "prb");
   RejectUnknownFields(prb, "prb", {"N", "Ts", "W", "N0"});
-  const octave_scalar_map grd = Struct(grd_value, "grd");
+  const mxArray* grd = Struct(grd_value, "grd");
   RejectUnknownFields(grd, "grd", {"Nx", "Xn", "Nu", "Un", "X0", "XN"});
 
   dp::Problem p;
@@ -71,22 +70,22 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
   const int n = p.num_stages;
   p.h = Scalar(Field(prb, "prb", "Ts"), "prb.Ts");
   if (!(p.h > 0.0)) throw DpmError("prb.Ts: expected a positive time step");
-  if (prb.isfield("N0") && Scalar(prb.getfield("N0"), "prb.N0") != 1.0) {
+  if (HasField(prb, "N0") && Scalar(GetField(prb, "N0"), "prb.N0") != 1.0) {
     throw DpmError("prb.N0: only N0 = 1 (the forward run from the first stage) is supported");
   }
 
   // The states: uniform grids between the limits (their extremes where they vary by stage, the
   // per-stage values then being bounds).
-  const Cell nx = Cells(Field(grd, "grd", "Nx"), "grd.Nx");
-  const int ns = static_cast<int>(nx.numel());
+  const std::vector<const mxArray*> nx = Cells(Field(grd, "grd", "Nx"), "grd.Nx");
+  const int ns = static_cast<int>(nx.size());
   if (ns < 1) throw DpmError("grd.Nx: expected at least one state");
-  const Cell xn = Cells(Field(grd, "grd", "Xn"), "grd.Xn", ns);
-  const Cell x0 = Cells(Field(grd, "grd", "X0"), "grd.X0", ns);
+  const std::vector<const mxArray*> xn = Cells(Field(grd, "grd", "Xn"), "grd.Xn", ns);
+  const std::vector<const mxArray*> x0 = Cells(Field(grd, "grd", "X0"), "grd.X0", ns);
   std::vector<dp::Axis> axes;
   std::vector<std::string> state_names;
   std::vector<std::pair<Bound, Bound>> state_limits;
   for (int i = 0; i < ns; ++i) {
-    const int points = Count(nx(i), Entry("grd.Nx", i));
+    const int points = Count(nx[static_cast<std::size_t>(i)], Entry("grd.Nx", i));
     state_limits.push_back(ReadLimits(xn, "grd.Xn", i, n + 1));
     const auto& [lo, hi] = state_limits.back();
     axes.push_back(Grid(lo.min(), hi.max(), points, Entry("grd.Xn", i)));
@@ -106,7 +105,7 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
   }
   p.initial_state.resize(ns);
   for (int i = 0; i < ns; ++i) {
-    p.initial_state(i) = Scalar(x0(i), Entry("grd.X0", i));
+    p.initial_state(i) = Scalar(x0[static_cast<std::size_t>(i)], Entry("grd.X0", i));
     const dp::Axis& a = p.grid.axis(i);
     if (p.initial_state(i) < a.lo() || p.initial_state(i) > a.hi()) {
       throw DpmError(Entry("grd.X0", i) + ": " + Number(p.initial_state(i)) +
@@ -122,14 +121,14 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
     p.final_lower(i) = p.grid.axis(i).lo();
     p.final_upper(i) = p.grid.axis(i).hi();
   }
-  if (grd.isfield("XN")) {
-    const Cell xf = Cells(grd.getfield("XN"), "grd.XN", ns);
+  if (HasField(grd, "XN")) {
+    const std::vector<const mxArray*> xf = Cells(GetField(grd, "XN"), "grd.XN", ns);
     for (int i = 0; i < ns; ++i) {
       const std::string name = Entry("grd.XN", i);
-      const octave_scalar_map s = Struct(xf(i), name);
+      const mxArray* s = Struct(xf[static_cast<std::size_t>(i)], name);
       RejectUnknownFields(s, name, {"lo", "hi"});
-      if (s.isfield("lo")) p.final_lower(i) = Scalar(s.getfield("lo"), name + ".lo");
-      if (s.isfield("hi")) p.final_upper(i) = Scalar(s.getfield("hi"), name + ".hi");
+      if (HasField(s, "lo")) p.final_lower(i) = Scalar(GetField(s, "lo"), name + ".lo");
+      if (HasField(s, "hi")) p.final_upper(i) = Scalar(GetField(s, "hi"), name + ".hi");
       if (p.final_lower(i) > p.final_upper(i)) throw DpmError(name + ": lo > hi");
       // A box reaching beyond the grid means the grid's edge there (no state leaves the grid).
       const dp::Axis& a = p.grid.axis(i);
@@ -144,10 +143,10 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
   }
 
   // The inputs: uniform grids, continuous or (InputType 'd') discrete.
-  const Cell nu = Cells(Field(grd, "grd", "Nu"), "grd.Nu");
-  const int ni = static_cast<int>(nu.numel());
+  const std::vector<const mxArray*> nu = Cells(Field(grd, "grd", "Nu"), "grd.Nu");
+  const int ni = static_cast<int>(nu.size());
   if (ni < 1) throw DpmError("grd.Nu: expected at least one input");
-  const Cell un = Cells(Field(grd, "grd", "Un"), "grd.Un", ni);
+  const std::vector<const mxArray*> un = Cells(Field(grd, "grd", "Un"), "grd.Un", ni);
   if (!options.input_type.empty() && options.input_type.size() != static_cast<std::size_t>(ni)) {
     throw DpmError("options.InputType: expected one character per input (" + std::to_string(ni) +
                    "), got '" + options.input_type + "'");
@@ -155,7 +154,7 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
   std::vector<dp::Input> inputs;
   std::vector<std::pair<Bound, Bound>> input_limits;
   for (int j = 0; j < ni; ++j) {
-    const int points = Count(nu(j), Entry("grd.Nu", j));
+    const int points = Count(nu[static_cast<std::size_t>(j)], Entry("grd.Nu", j));
     input_limits.push_back(ReadLimits(un, "grd.Un", j, n));
     const auto& [lo, hi] = input_limits.back();
     dp::Axis axis = Grid(lo.min(), hi.max(), points, Entry("grd.Un", j));
@@ -186,12 +185,12 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
   }
 
   // The exogenous signals: prb.W{i}(k) is the value of stage k (1 .. N).
-  if (prb.isfield("W")) {
-    const Cell w = Cells(prb.getfield("W"), "prb.W");
-    p.exogenous = dp::ExogenousTable(n, w.numel());
-    for (int i = 0; i < w.numel(); ++i) {
+  if (HasField(prb, "W")) {
+    const std::vector<const mxArray*> w = Cells(GetField(prb, "W"), "prb.W");
+    p.exogenous = dp::ExogenousTable(n, static_cast<int>(w.size()));
+    for (int i = 0; i < static_cast<int>(w.size()); ++i) {
       const std::string name = Entry("prb.W", i);
-      const std::vector<double> v = Vector(w(i), name);
+      const std::vector<double> v = Vector(w[static_cast<std::size_t>(i)], name);
       if (v.size() < static_cast<std::size_t>(n)) {
         throw DpmError(name + ": expected prb.N = " + std::to_string(n) + " values, got " +
                        std::to_string(v.size()));
@@ -203,14 +202,14 @@ dp::Problem ParseProblem(const octave_value& grd_value, const octave_value& prb_
 
   // What of the options needs the grid.
   if (options.has_terminal_cost) {
-    if (options.terminal_cost.numel() != p.grid.num_nodes()) {
+    if (static_cast<int64_t>(options.terminal_cost.size()) != p.grid.num_nodes()) {
       throw DpmError("options.gN{1}: expected one value per state node (" +
                      std::to_string(p.grid.num_nodes()) + "), got " +
-                     std::to_string(options.terminal_cost.numel()));
+                     std::to_string(options.terminal_cost.size()));
     }
-    // Octave's column-major order is the grid's node order (the first state fastest).
-    p.terminal_cost_table = Eigen::Map<const Eigen::VectorXd>(options.terminal_cost.data(),
-                                                              options.terminal_cost.numel());
+    // Octave's and MATLAB's column-major order is the grid's node order (the first state fastest).
+    p.terminal_cost_table = Eigen::Map<const Eigen::VectorXd>(
+        options.terminal_cost.data(), static_cast<Eigen::Index>(options.terminal_cost.size()));
   }
   if (options.line_tolerance_absolute) {
     const double span = p.grid.axis(0).hi() - p.grid.axis(0).lo();

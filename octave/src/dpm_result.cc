@@ -1,5 +1,6 @@
 #include "dpm_result.hpp"
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -9,112 +10,114 @@ namespace dpem::dpm {
 namespace {
 
 // Column k of the trajectory's signals, NaN where the run recorded none.
-RowVector SignalRow(const dp::Trajectory& t, std::size_t k) {
+MxPtr SignalRow(const dp::Trajectory& t, std::size_t k) {
   const auto col = static_cast<Eigen::Index>(k);
   if (col < t.signals.cols()) {
-    RowVector r(static_cast<octave_idx_type>(t.signals.rows()));
-    for (octave_idx_type i = 0; i < r.numel(); ++i) r(i) = t.signals(i, col);
-    return r;
+    std::vector<double> r(static_cast<std::size_t>(t.signals.rows()));
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = t.signals(static_cast<Eigen::Index>(i), col);
+    return Row(r.data(), static_cast<int64_t>(r.size()));
   }
-  RowVector r(static_cast<octave_idx_type>(t.num_stages()));
-  r.fill(octave_NaN);
-  return r;
+  const std::vector<double> r(static_cast<std::size_t>(t.num_stages()),
+                              std::numeric_limits<double>::quiet_NaN());
+  return Row(r.data(), static_cast<int64_t>(r.size()));
 }
 
 template <class Column>
-RowVector Row(const Column& c) {
-  RowVector r(static_cast<octave_idx_type>(c.size()));
-  for (octave_idx_type i = 0; i < r.numel(); ++i) r(i) = c(i);
-  return r;
+MxPtr ColumnRow(const Column& c) {
+  std::vector<double> r(static_cast<std::size_t>(c.size()));
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = c(static_cast<Eigen::Index>(i));
+  return Row(r.data(), static_cast<int64_t>(r.size()));
 }
 
-RowVector Row(const std::vector<double>& v) {
-  RowVector r(static_cast<octave_idx_type>(v.size()));
-  for (octave_idx_type i = 0; i < r.numel(); ++i) r(i) = v[static_cast<std::size_t>(i)];
-  return r;
+MxPtr VectorRow(const std::vector<double>& v) {
+  return Row(v.data(), static_cast<int64_t>(v.size()));
 }
 
 }  // namespace
 
-octave_scalar_map ResultStruct(const dp::Problem& problem, const dp::Solution& solution,
-                               const OctaveModel& model, double solve_seconds) {
+MxPtr ResultStruct(const dp::Problem& problem, const dp::Solution& solution,
+                   const FunctionModel& model, double solve_seconds) {
   const dp::Trajectory& t = solution.trajectory;
-  octave_scalar_map res;
+  StructBuilder res;
   // The model's signals first, so that DPM's own fields below win where a model names a signal
   // U (as DPM's generated test models do, with the same values).
-  std::map<std::string, Cell> cells;
-  std::vector<std::string> order;
+  std::map<std::string, std::vector<MxPtr>> cells;
   const auto& sources = model.signal_sources();
   for (std::size_t k = 0; k < sources.size(); ++k) {
-    const RowVector values = SignalRow(t, k);
+    MxPtr values = SignalRow(t, k);
     if (sources[k].index < 0) {
-      res.assign(sources[k].field, values);
+      res.Set(sources[k].field, std::move(values));
       continue;
     }
-    Cell& c = cells[sources[k].field];
-    if (c.numel() <= sources[k].index) c.resize(dim_vector(1, sources[k].index + 1));
-    c(sources[k].index) = values;
+    // The entries of a cell signal come in order (FunctionModel::Probe), so index = size.
+    std::vector<MxPtr>& c = cells[sources[k].field];
+    c.resize(std::max(c.size(), static_cast<std::size_t>(sources[k].index + 1)));
+    c[static_cast<std::size_t>(sources[k].index)] = std::move(values);
   }
-  for (const auto& [field, c] : cells) res.assign(field, c);
+  for (auto& [field, c] : cells) res.Set(field, CellRow(std::move(c)));
 
-  Cell x(1, problem.grid.dims()), u(1, problem.inputs.dims());
-  for (int i = 0; i < problem.grid.dims(); ++i) x(i) = Row(t.states.col(i));
-  for (int j = 0; j < problem.inputs.dims(); ++j) u(j) = Row(t.inputs.col(j));
-  res.assign("X", x);
-  res.assign("U", u);
-  Cell c(1, 1);
-  c(0) = Row(t.stage_cost);
-  res.assign("C", c);
-  res.assign("I", SignalRow(t, sources.size()));
+  std::vector<MxPtr> x, u, c;
+  for (int i = 0; i < problem.grid.dims(); ++i) x.push_back(ColumnRow(t.states.col(i)));
+  for (int j = 0; j < problem.inputs.dims(); ++j) u.push_back(ColumnRow(t.inputs.col(j)));
+  c.push_back(ColumnRow(t.stage_cost));
+  res.Set("X", CellRow(std::move(x)));
+  res.Set("U", CellRow(std::move(u)));
+  res.Set("C", CellRow(std::move(c)));
+  res.Set("I", SignalRow(t, sources.size()));
 
-  res.assign("status", dp::ToString(solution.status));
-  res.assign("message", solution.message);
-  res.assign("cost", solution.cost);
-  octave_scalar_map stats;
+  res.Set("status", String(dp::ToString(solution.status)));
+  res.Set("message", String(solution.message));
+  res.Set("cost", Double(solution.cost));
+  StructBuilder stats;
   const ModelStatistics& m = model.statistics();
-  stats.assign("model_seconds", m.seconds);
-  stats.assign("convert_seconds", m.convert_seconds);
-  stats.assign("model_calls", static_cast<double>(m.calls));
-  stats.assign("model_pairs", static_cast<double>(m.pairs));
-  stats.assign("backward_seconds", solution.statistics.backward_seconds);
-  stats.assign("forward_seconds", solution.statistics.forward_seconds);
-  stats.assign("solve_seconds", solve_seconds);
-  res.assign("stats", stats);
-  return res;
+  stats.Set("model_seconds", Double(m.seconds));
+  stats.Set("convert_seconds", Double(m.convert_seconds));
+  stats.Set("model_calls", Double(static_cast<double>(m.calls)));
+  stats.Set("model_pairs", Double(static_cast<double>(m.pairs)));
+  stats.Set("backward_seconds", Double(solution.statistics.backward_seconds));
+  stats.Set("forward_seconds", Double(solution.statistics.forward_seconds));
+  stats.Set("solve_seconds", Double(solve_seconds));
+  res.Set("stats", stats.Release());
+  return res.Release();
 }
 
-octave_scalar_map DynStruct(const dp::Problem& problem, const dp::Solution& solution) {
-  octave_scalar_map dyn;
+MxPtr DynStruct(const dp::Problem& problem, const dp::Solution& solution) {
+  StructBuilder dyn;
   if (solution.cost_to_go) {
     const dp::CostToGoTables& j = *solution.cost_to_go;
-    const int64_t points = j.num_nodes;
-    dim_vector dims(static_cast<octave_idx_type>(points), j.num_stages + 1);
-    if (points == problem.grid.num_nodes() && problem.grid.dims() > 1) {
-      dims.resize(problem.grid.dims() + 1);
-      for (int i = 0; i < problem.grid.dims(); ++i) dims(i) = problem.grid.axis(i).size();
-      dims(problem.grid.dims()) = j.num_stages + 1;
+    std::vector<mwSize> dims = {static_cast<mwSize>(j.num_nodes),
+                                static_cast<mwSize>(j.num_stages + 1)};
+    if (j.num_nodes == problem.grid.num_nodes() && problem.grid.dims() > 1) {
+      dims.clear();
+      for (int i = 0; i < problem.grid.dims(); ++i) {
+        dims.push_back(static_cast<mwSize>(problem.grid.axis(i).size()));
+      }
+      dims.push_back(static_cast<mwSize>(j.num_stages + 1));
     }
-    NDArray a(dims);
+    MxPtr a(mxCreateNumericArray(static_cast<mwSize>(dims.size()), dims.data(), mxDOUBLE_CLASS,
+                                 mxREAL));
+    if (!a) throw std::bad_alloc();
     // A maximizing solve stores -J (options.hpp); DPM's map holds J.
     const double sign = solution.options.maximize ? -1.0 : 1.0;
-    for (octave_idx_type i = 0; i < a.numel(); ++i)
-      a(i) = sign * j.values[static_cast<std::size_t>(i)];
-    Cell jo(1, 1);
-    jo(0) = a;
-    dyn.assign("Jo", jo);
+    double* values = static_cast<double*>(mxGetData(a.get()));
+    const std::size_t count = mxGetNumberOfElements(a.get());
+    for (std::size_t i = 0; i < count; ++i) values[i] = sign * j.values[i];
+    std::vector<MxPtr> jo;
+    jo.push_back(std::move(a));
+    dyn.Set("Jo", CellRow(std::move(jo)));
   }
   if (solution.boundary_lines) {
     const dp::BoundaryLines& b = *solution.boundary_lines;
-    octave_scalar_map lo, hi, lines;
-    lo.assign("Xo", Row(b.lower));
-    lo.assign("Jo", Row(b.lower_cost));
-    hi.assign("Xo", Row(b.upper));
-    hi.assign("Jo", Row(b.upper_cost));
-    lines.assign("lo", lo);
-    lines.assign("hi", hi);
-    dyn.assign("B", lines);
+    StructBuilder lo, hi, lines;
+    lo.Set("Xo", VectorRow(b.lower));
+    lo.Set("Jo", VectorRow(b.lower_cost));
+    hi.Set("Xo", VectorRow(b.upper));
+    hi.Set("Jo", VectorRow(b.upper_cost));
+    lines.Set("lo", lo.Release());
+    lines.Set("hi", hi.Release());
+    dyn.Set("B", lines.Release());
   }
-  return dyn;
+  return dyn.Release();
 }
 
 }  // namespace dpem::dpm

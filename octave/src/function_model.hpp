@@ -1,4 +1,5 @@
-// A dp::Model whose dynamics are an Octave function with DPM's calling convention:
+// A dp::Model whose dynamics are a function written in Octave or MATLAB, with DPM's calling
+// convention, called through the MEX API (mexCallMATLAB via mex_host.hpp):
 //
 //   [X, C, I, out] = model(inp, par)
 //
@@ -9,33 +10,39 @@
 // and one row per input combination (DPM's are [Nx.. Nu..]; an element-wise model sees no
 // difference), or as a column where the set is not so grouped. The function is called once
 // per stage over all the stage's pairs (or blocks of them), from the calling thread only: the
-// solver runs with one thread, since Octave's interpreter is not thread-safe.
+// solver runs with one thread, since neither Octave's interpreter nor MATLAB's may be entered
+// from another thread.
 #pragma once
 
-#include <octave/oct.h>
+#include <mex.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "dpem/dp/model.hpp"
 #include "dpem/dp/problem.hpp"
+#include "mx_values.hpp"
 
 namespace dpem::dpm {
 
-// Where the model spends the time of a solve, for the share of Octave in it.
+// Where the model spends the time of a solve, for the share of the Octave (MATLAB) code in it.
 struct ModelStatistics {
   int64_t calls = 0;
   int64_t pairs = 0;
-  double seconds = 0.0;  // inside the Octave function (the call itself)
-  // Copying the pairs into Octave arrays and the outputs back (the adapter's share of dpem's).
+  // Inside mexCallMATLAB: the function itself, and Octave's (MATLAB's) conversion of the
+  // arguments and results between mxArrays and its own values.
+  double seconds = 0.0;
+  // Copying the pairs into mxArrays and the outputs back (the adapter's share of dpem's).
   double convert_seconds = 0.0;
 };
 
-class OctaveModel final : public dp::Model {
+class FunctionModel final : public dp::Model {
  public:
-  OctaveModel(octave_value function, octave_value parameters, int num_states, int num_inputs,
-              int num_stages);
+  // `function` and `parameters` are the MEX function's arguments (prhs), alive for the solve.
+  FunctionModel(const mxArray* function, const mxArray* parameters, int num_states, int num_inputs,
+                int num_stages);
 
   // Calls the model once, at stage 1 with x0 and the inputs' lower grid limits, to learn how many
   // outputs it has and which signals its fourth output holds (DPM calls its model before the
@@ -59,19 +66,22 @@ class OctaveModel final : public dp::Model {
   const ModelStatistics& statistics() const { return statistics_; }
 
  private:
+  // What one call returned: [X, C, I, out], null where the function gave fewer.
+  using Outputs = std::array<MxPtr, 4>;
   // The model at n pairs, given as arrays of `rows` rows (n / rows columns).
-  octave_value_list Call(const dp::Stage& stage, int64_t n, int64_t rows, const double* const* x,
-                         const double* const* u, int outputs) const;
+  Outputs Call(const dp::Stage& stage, int64_t n, int64_t rows, const double* const* x,
+               const double* const* u, int outputs) const;
   std::string Where(const dp::Stage& stage) const;
 
-  octave_value function_;
-  octave_value parameters_;
+  mxArray* function_;  // not owned; non-const as mexCallMATLAB takes its arguments
+  mxArray* parameters_;
   int num_states_;
   int num_inputs_;
   int num_stages_;
   int outputs_ = 4;  // how many of [X, C, I, out] the function returns
   std::vector<SignalSource> signals_;
   mutable ModelStatistics statistics_;
+  mutable std::vector<double> mask_;  // the mask I as doubles, one per pair
 };
 
 }  // namespace dpem::dpm
