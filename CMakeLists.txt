@@ -31,6 +31,10 @@ else()
 endif()
 set(DPEM_WITH_OCTAVE ${dpem_octave_default} CACHE STRING "Build the Octave front end: AUTO (when mkoctfile is found), ON or OFF")
 set_property(CACHE DPEM_WITH_OCTAVE PROPERTY STRINGS AUTO ON OFF)
+# The same front end as a MATLAB MEX file (octave/; not tested by dpem's CI): AUTO builds it when
+# FindMatlab finds MATLAB (Matlab_ROOT_DIR to choose one).
+set(DPEM_WITH_MATLAB ${dpem_octave_default} CACHE STRING "Build the MATLAB MEX front end: AUTO (when MATLAB is found), ON or OFF")
+set_property(CACHE DPEM_WITH_MATLAB PROPERTY STRINGS AUTO ON OFF)
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -61,10 +65,10 @@ if(DPEM_BUILD_CLI)
   add_subdirectory(apps)
 endif()
 add_subdirectory(python)
-if(NOT DPEM_WITH_OCTAVE STREQUAL "OFF")
+if(NOT DPEM_WITH_OCTAVE STREQUAL "OFF" OR NOT DPEM_WITH_MATLAB STREQUAL "OFF")
   add_subdirectory(octave)
 else()
-  message(STATUS "dpem: the Octave front end is off (DPEM_WITH_OCTAVE=OFF)")
+  message(STATUS "dpem: the Octave and MATLAB front ends are off (DPEM_WITH_OCTAVE=OFF, DPEM_WITH_MATLAB=OFF)")
 endif()
 
 if(DPEM_BUILD_EXAMPLES)

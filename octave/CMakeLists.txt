@@ -1,10 +1,48 @@
 # The Octave/MATLAB front end: the MEX function dpem_dpm (dpem's solver with DPM's calling
-# convention) and dpm.m, which forwards to it. Sources on the MEX C API (src/), built for Octave
-# (target dpem_octave, when mkoctfile is found) with mkoctfile's include directories and
-# libraries, as mkoctfile --mex would, into dpem_dpm.mex beside dpm.m in the build's octave/.
-# Added by the top level unless DPEM_WITH_OCTAVE is OFF; ON makes a missing mkoctfile an error.
+# convention) and dpm.m, which forwards to it. One set of sources on the MEX C API (src/), built
+#  - for Octave (target dpem_octave, when mkoctfile is found; DPEM_WITH_OCTAVE): with
+#    mkoctfile's include directories and libraries, as mkoctfile --mex would, into dpem_dpm.mex;
+#  - for MATLAB (target dpem_dpm_matlab, when FindMatlab finds MATLAB; DPEM_WITH_MATLAB): with
+#    matlab_add_mex into dpem_dpm.mexa64 (or the platform's extension). Not tested here.
+# Both end up beside dpm.m in the build's octave/, one folder for either host's path.
+# Added by the top level unless both DPEM_WITH_OCTAVE and DPEM_WITH_MATLAB are OFF; ON makes a
+# missing mkoctfile (MATLAB) an error.
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc")
 configure_file(dpm.m "${CMAKE_CURRENT_BINARY_DIR}/dpm.m" COPYONLY)
+
+if(NOT DPEM_WITH_MATLAB STREQUAL "OFF")
+  if(DPEM_WITH_MATLAB STREQUAL "ON")
+    find_package(Matlab REQUIRED COMPONENTS MX_LIBRARY)
+  else()
+    find_package(Matlab QUIET COMPONENTS MX_LIBRARY)
+  endif()
+  if(Matlab_FOUND)
+    message(STATUS "dpem: the MATLAB MEX front end is built (MATLAB ${Matlab_VERSION_STRING}, ${Matlab_ROOT_DIR}; not tested by dpem's CI)")
+    # LINK_TO only: matlab_add_mex links with the plain signature of target_link_libraries.
+    set(matlab_links dpem::dp)
+    # utIsInterruptPending (Ctrl-C) lives in libut beside libmx; without it Ctrl-C waits for
+    # the solve to end.
+    get_filename_component(matlab_library_dir "${Matlab_MX_LIBRARY}" DIRECTORY)
+    find_library(DPEM_MATLAB_UT_LIBRARY NAMES ut libut HINTS "${matlab_library_dir}" NO_DEFAULT_PATH)
+    if(DPEM_MATLAB_UT_LIBRARY)
+      list(APPEND matlab_links "${DPEM_MATLAB_UT_LIBRARY}")
+    endif()
+    matlab_add_mex(NAME dpem_dpm_matlab MODULE SRC ${sources} LINK_TO ${matlab_links}
+                   OUTPUT_NAME dpem_dpm)
+    if(DPEM_MATLAB_UT_LIBRARY)
+      target_compile_definitions(dpem_dpm_matlab PRIVATE DPEM_MATLAB_UT)
+    endif()
+    set_target_properties(dpem_dpm_matlab PROPERTIES
+      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    dpem_configure_target(dpem_dpm_matlab)
+    if(DPEM_INSTALL)
+      install(TARGETS dpem_dpm_matlab LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/dpem/octave")
+      install(FILES dpm.m DESTINATION "${CMAKE_INSTALL_LIBDIR}/dpem/octave")
+    endif()
+  else()
+    message(STATUS "dpem: MATLAB not found, the MATLAB MEX front end is not built (DPEM_WITH_MATLAB=ON with Matlab_ROOT_DIR to point at one)")
+  endif()
+endif()
 
 if(DPEM_WITH_OCTAVE STREQUAL "OFF")
   message(STATUS "dpem: the Octave front end is off (DPEM_WITH_OCTAVE=OFF)")
