@@ -28,8 +28,8 @@ struct DpmOptions {
   std::optional<double> line_tolerance_absolute;
   // (x, u) pairs per model call (whole states: at least one state's input combinations); 0
   // calls the model once per stage over all pairs, as DPM does. The default, dpem's block, is
-  // faster for Octave models too: their temporaries stay in cache and below malloc's mmap
-  // threshold (octave/bench/hev_share.m, benchmarks/RESULTS.md).
+  // faster than that for Octave models too: their temporaries stay in cache
+  // (octave/bench/hev_share.m, benchmarks/RESULTS.md, where 32768 pairs were faster still).
   int64_t block_pairs = dp::Options{}.block_pairs;
 };
 

@@ -31,7 +31,7 @@ void CheckReal(const mxArray* value, const std::string& name) {
 }  // namespace
 
 std::string ClassName(const mxArray* value) {
-  if (value == nullptr) return "empty value";
+  if (value == nullptr) return "missing value";
   std::string name = mxGetClassName(value);
   if (mxIsComplex(value)) name = "complex " + name;
   if (mxIsSparse(value)) name = "sparse " + name;

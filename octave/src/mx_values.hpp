@@ -22,7 +22,8 @@ struct MxDeleter {
 };
 using MxPtr = std::unique_ptr<mxArray, MxDeleter>;
 
-// mxGetClassName, or "empty value" for the null an unset cell entry or field reads as.
+// mxGetClassName (with "complex", "sparse"), or "missing value" for the null an unset cell entry
+// or field reads as.
 std::string ClassName(const mxArray* value);
 
 // The scalar struct `value` (returned), or an error naming `name`.
