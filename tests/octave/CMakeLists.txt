@@ -1,5 +1,5 @@
 # The Octave front end's tests: octave-cli runs each tests/octave/test_*.m with the built
-# oct-file and dpm.m on the path; a script fails by raising an error (exit code 1).
+# MEX file (dpem_dpm.mex) and dpm.m on the path; a script fails by raising an error (exit code 1).
 add_executable(dpem_octave_hev_reference hev_reference.cpp)
 target_link_libraries(dpem_octave_hev_reference PRIVATE dpem::dp)
 target_include_directories(dpem_octave_hev_reference PRIVATE "${PROJECT_SOURCE_DIR}/octave/bench")
