@@ -1,13 +1,13 @@
 // `dpem compare`: DP and the causal controllers on one problem and cycle, side by side.
 #include <cstdio>
 #include <optional>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "commands.hpp"
 #include "dpem/controllers/compare.hpp"
 #include "dpem/problems/output.hpp"
+#include "dpem/study/compare_run.hpp"
 #include "interrupt.hpp"
 #include "memory_budget.hpp"
 #include "output_files.hpp"
@@ -102,18 +102,7 @@ int RunCompare(const CompareFlags& flags) {
   const problems::GridSettings grids{f.state_points, f.input_points};
   const dp::Problem dp_problem = BuildOrThrow(*problem, cycle, grids);
   ThrowIfInterrupted("building the problem");
-  // Which controllers apply is known once the problem is built (its states and signals).
-  const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(*problem, dp_problem);
-  if (flags.controllers.empty()) {
-    names = registry.NamesFor(offered);
-    if (names.size() < 2) {
-      throw UsageError("no causal controller applies to problem '" + problem->name() +
-                       "' (`dpem controllers` lists what each needs); `dpem solve` gives its DP "
-                       "optimum and figures");
-    }
-  } else if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
-    throw UsageError("--controllers: " + bad);
-  }
+  names = study::ComparedControllers(registry, *problem, dp_problem, names);
   options.memory_limit_bytes = budget.limit();
   {
     const std::string bad = options.Validate();
@@ -126,18 +115,10 @@ int RunCompare(const CompareFlags& flags) {
     CheckSweep(done, total);
   };
 
-  ctl::Comparison comparison;
-  try {
-    ctl::ControllerContext context =
-        ctl::MakeContext(*problem, cycle, dp_problem, options, settings);
-    context.check_interrupt = [] { ThrowIfInterrupted("the shooting of a controller's factor"); };
-    ctl::CompareOptions compare_options;
-    compare_options.soc_valuation =
-        flags.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp;
-    comparison = ctl::Compare(context, names, registry, compare_options);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const ctl::Comparison comparison = study::CompareBuiltin(
+      *problem, cycle, dp_problem, options, settings, names, registry,
+      flags.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp,
+      [] { ThrowIfInterrupted("the shooting of a controller's factor"); });
   progress.Finish();
   for (const ctl::ComparedController& c : comparison.controllers) {
     if (c.summary.status == dp::Status::kTooLarge) {

@@ -18,6 +18,7 @@
 #include "builtin_problem.hpp"
 #include "dpem/controllers/registry.hpp"
 #include "dpem/models/cycle_registry.hpp"
+#include "dpem/study/compare_run.hpp"
 #include "json_convert.hpp"
 #include "options_convert.hpp"
 #include "solve_record.hpp"
@@ -129,33 +130,18 @@ py::tuple CompareBuiltin(const BuiltinProblem& bp, const models::Cycle& cycle, i
   }
   const problems::GridSettings grids{state_points, input_points};
   auto dp_problem = std::make_shared<const dp::Problem>(problem.Build(cycle, grids));
-  const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(problem, *dp_problem);
-  const std::vector<std::string> names = requested.empty() ? registry.NamesFor(offered) : requested;
-  if (requested.empty() && names.size() < 2) {
-    throw py::value_error("no causal controller applies to problem '" + problem.name() +
-                          "' (dpem.controllers() lists what each needs); dpem.solve gives its DP "
-                          "optimum and figures");
-  }
-  if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
-    throw py::value_error("controllers: " + bad);
-  }
+  const std::vector<std::string> names =
+      study::ComparedControllers(registry, problem, *dp_problem, requested,
+                                 {"controllers", "dpem.controllers()", "dpem.solve"});
   dp::Options options = BuiltinOptions(problem, values);
   options.progress = PythonProgress(progress);
 
   ctl::Comparison comparison;
-  std::string invalid;
   {
     py::gil_scoped_release release;
-    try {
-      ctl::ControllerContext context =
-          ctl::MakeContext(problem, cycle, *dp_problem, options, config.settings);
-      context.check_interrupt = CheckPythonSignals;
-      comparison = ctl::Compare(context, names, registry, compare_options);
-    } catch (const std::invalid_argument& e) {
-      invalid = e.what();
-    }
+    comparison = study::CompareBuiltin(problem, cycle, *dp_problem, options, config.settings, names,
+                                       registry, compare_options.soc_valuation, CheckPythonSignals);
   }
-  if (!invalid.empty()) throw py::value_error(invalid);
   for (const ctl::ComparedController& c : comparison.controllers) {
     if (c.summary.status == dp::Status::kInvalidInput) {
       throw py::value_error(c.name + ": " + c.summary.message);

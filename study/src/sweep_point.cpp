@@ -11,6 +11,7 @@
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
 #include "dpem/study/assemble.hpp"
+#include "dpem/study/compare_run.hpp"
 #include "dpem/study/run_error.hpp"
 #include "dpem/study/run_file.hpp"
 #include "dpem/study/solve_run.hpp"
@@ -59,19 +60,13 @@ void Compared(RunFile& run, const models::Cycle& cycle, const dp::Problem& dp_pr
               nlohmann::json* row) {
   namespace ctl = controllers;
   const ctl::ControllerRegistry registry = CompareRegistry(run.values.train_cycles);
-  const ctl::ProblemCapabilities offered = ctl::ProblemCapabilities::Of(*run.problem, dp_problem);
-  std::vector<std::string> names = ctl::SplitNames(run.values.controllers);
-  if (names.empty()) names = registry.NamesFor(offered);
-  if (const std::string bad = registry.Check(names, offered); !bad.empty()) {
-    throw RunError("[run] controllers: " + bad);
-  }
-  ctl::ControllerContext context =
-      ctl::MakeContext(*run.problem, cycle, dp_problem, options, run.settings);
-  context.check_interrupt = stop_check;
-  ctl::CompareOptions compare_options;
-  compare_options.soc_valuation =
-      run.values.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp;
-  const ctl::Comparison comparison = ctl::Compare(context, names, registry, compare_options);
+  const std::vector<std::string> names =
+      ComparedControllers(registry, *run.problem, dp_problem,
+                          ctl::SplitNames(run.values.controllers), {"[run] controllers"});
+  const ctl::Comparison comparison = CompareBuiltin(
+      *run.problem, cycle, dp_problem, options, run.settings, names, registry,
+      run.values.soc_correction == "fixed" ? ctl::SocValuation::kFixed : ctl::SocValuation::kDp,
+      stop_check);
   nlohmann::json controllers = nlohmann::json::object();
   for (const ctl::ComparedController& c : comparison.controllers) {
     if (c.name == "dp") {
