@@ -162,6 +162,31 @@ void ExpectIdentical(const dp::Solution& a, const dp::Solution& b) {
   EXPECT_TRUE(a.trajectory.inputs == b.trajectory.inputs);
 }
 
+// Calls f with the options of every implementation, thread count, block size and boundary method
+// of the sweep (the cost-to-go stored and the re-optimizing forward run, for ExpectIdentical).
+template <typename F>
+void ForEachSweepVariant(F&& f) {
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    for (auto implementation : {dp::Implementation::kSet, dp::Implementation::kScalar}) {
+      for (int threads : {1, 2}) {
+        for (int64_t block : {1, 33, 8192}) {
+          dp::Options o;
+          o.store_cost_to_go = true;
+          o.boundary = boundary;
+          o.implementation = implementation;
+          o.num_threads = threads;
+          o.min_pairs_per_thread = 0;
+          o.block_pairs = block;
+          o.forward = dp::ForwardMode::kReoptimize;
+          SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(implementation) +
+                       " threads " + std::to_string(threads) + " block " + std::to_string(block));
+          f(o);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TEST(Consistency, SetAndScalarAreIdentical) {
@@ -275,25 +300,9 @@ TEST(Consistency, NodeValuesGiveTheResultsOfPerPairWorkBitwise) {
     p.model = std::make_shared<NodeTankModel>(hook);
     return p;
   };
-  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
-    for (auto implementation : {dp::Implementation::kSet, dp::Implementation::kScalar}) {
-      for (int threads : {1, 2}) {
-        for (int64_t block : {1, 33, 8192}) {
-          dp::Options o;
-          o.store_cost_to_go = true;
-          o.boundary = boundary;
-          o.implementation = implementation;
-          o.num_threads = threads;
-          o.min_pairs_per_thread = 0;
-          o.block_pairs = block;
-          o.forward = dp::ForwardMode::kReoptimize;
-          SCOPED_TRACE(std::string(dp::ToString(boundary)) + " threads " + std::to_string(threads) +
-                       " block " + std::to_string(block));
-          ExpectIdentical(dp::Solve(two_tanks(false), o), dp::Solve(two_tanks(true), o));
-        }
-      }
-    }
-  }
+  ForEachSweepVariant([&](const dp::Options& o) {
+    ExpectIdentical(dp::Solve(two_tanks(false), o), dp::Solve(two_tanks(true), o));
+  });
   // One state on a uniform axis (the fast path), with and without it, and the boundary line.
   for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLine, dp::Boundary::kLevelSet}) {
     for (bool fast : {true, false}) {
@@ -324,36 +333,20 @@ TEST(Consistency, GroupStatesGiveTheResultsOfPairStatesBitwise) {
   // the same model reading x per pair, on every implementation, thread count, block size and
   // boundary method, with and without node values.
   for (bool hook : {false, true}) {
-    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
-      for (auto implementation : {dp::Implementation::kSet, dp::Implementation::kScalar}) {
-        for (int threads : {1, 2}) {
-          for (int64_t block : {1, 33, 8192}) {
-            dp::Options o;
-            o.store_cost_to_go = true;
-            o.boundary = boundary;
-            o.implementation = implementation;
-            o.num_threads = threads;
-            o.min_pairs_per_thread = 0;
-            o.block_pairs = block;
-            o.forward = dp::ForwardMode::kReoptimize;
-            SCOPED_TRACE(std::string(dp::ToString(boundary)) + " threads " +
-                         std::to_string(threads) + " block " + std::to_string(block) +
-                         (hook ? " node values" : ""));
-            dp::Problem per_pair = TwoTanks(), per_group = TwoTanks();
-            per_pair.model = std::make_shared<NodeTankModel>(hook, false);
-            auto group_model = std::make_shared<NodeTankModel>(hook, true);
-            per_group.model = group_model;
-            ExpectIdentical(dp::Solve(per_pair, o), dp::Solve(per_group, o));
-            // The set implementation's sweep is where the per-pair states are left out.
-            if (implementation == dp::Implementation::kSet) {
-              EXPECT_GT(group_model->null_state_calls.load(), 0);
-            } else {
-              EXPECT_EQ(group_model->null_state_calls.load(), 0);
-            }
-          }
-        }
+    SCOPED_TRACE(hook ? "node values" : "no node values");
+    ForEachSweepVariant([&](const dp::Options& o) {
+      dp::Problem per_pair = TwoTanks(), per_group = TwoTanks();
+      per_pair.model = std::make_shared<NodeTankModel>(hook, false);
+      auto group_model = std::make_shared<NodeTankModel>(hook, true);
+      per_group.model = group_model;
+      ExpectIdentical(dp::Solve(per_pair, o), dp::Solve(per_group, o));
+      // The set implementation's sweep is where the per-pair states are left out.
+      if (o.implementation == dp::Implementation::kSet) {
+        EXPECT_GT(group_model->null_state_calls.load(), 0);
+      } else {
+        EXPECT_EQ(group_model->null_state_calls.load(), 0);
       }
-    }
+    });
   }
 }
 
