@@ -54,7 +54,7 @@ set(DPEM_GENERATED_INCLUDE_DIR "${PROJECT_BINARY_DIR}/generated/include")
 configure_file(cmake/version.hpp.in "${DPEM_GENERATED_INCLUDE_DIR}/dpem/version.hpp" @ONLY)
 
 # Every folder that holds code is one library target; see ../shared/DESIGN.md for what may use what.
-foreach(dir dp models problems controllers sdp study)
+foreach(dir base dp models problems controllers sdp study)
   add_subdirectory(${dir})
 endforeach()
 # What dpem's own executables (not its libraries) do at start: for the CLI and the benchmarks.

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "dpem/base/atomic_file.hpp"
 #include "dpem/problems/output.hpp"
 #include "interrupt.hpp"
 #include "output_files.hpp"
@@ -156,14 +157,14 @@ int RunSweep(const SweepFlags& f) {
                             {"problem", plan.problem()},
                             {"keys", plan.keys()},
                             {"rows", rows}};
-    problems::WriteFileAtomically(out / "table.json", table.dump(2) + "\n");
-    problems::WriteFileAtomically(out / "table.csv", csv);
-    problems::WriteFileAtomically(out / "stats.json", stats.dump(2) + "\n");
+    base::WriteFileAtomically(out / "table.json", table.dump(2) + "\n");
+    base::WriteFileAtomically(out / "table.csv", csv);
+    base::WriteFileAtomically(out / "stats.json", stats.dump(2) + "\n");
     {
       std::ifstream in(plan.file());
       std::stringstream text;
       text << in.rdbuf();
-      problems::WriteFileAtomically(out / "sweep.toml", text.str());
+      base::WriteFileAtomically(out / "sweep.toml", text.str());
     }
     if (journal) journal->Finish();
   }

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "cli.hpp"
+#include "dpem/base/atomic_file.hpp"
 #include "dpem/problems/output.hpp"
 
 namespace dpem::cli {
@@ -110,7 +111,7 @@ SweepJournal::SweepJournal(const std::filesystem::path& out, const SweepPlan& pl
     kept = Header(plan).dump() + "\n";
   }
   // The journal as kept (without a torn line), then appended to.
-  problems::WriteFileAtomically(file_, kept);
+  base::WriteFileAtomically(file_, kept);
   stream_ = std::fopen(file_.c_str(), "a");
   if (stream_ == nullptr) throw UsageError("cannot append to " + file_.string());
 }

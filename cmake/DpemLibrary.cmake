@@ -5,6 +5,8 @@
 include(GNUInstallDirs)
 
 function(dpem_add_library name)
+  # NO_EIGEN: a library that does not use Eigen (no precompiled Eigen header).
+  cmake_parse_arguments(PARSE_ARGV 1 arg "NO_EIGEN" "" "")
   set(target dpem_${name})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
   add_library(${target} ${sources})
@@ -17,7 +19,11 @@ function(dpem_add_library name)
   target_compile_features(${target} PUBLIC cxx_std_20)
   # EXPORT_NAME: the installed package names it dpem::NAME, as the alias does in the build tree.
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
-  dpem_configure_target(${target})
+  if(arg_NO_EIGEN)
+    dpem_configure_target(${target} NO_EIGEN)
+  else()
+    dpem_configure_target(${target})
+  endif()
   if(DPEM_INSTALL)
     install(TARGETS ${target} EXPORT dpemTargets
             ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"

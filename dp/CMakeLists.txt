@@ -1,5 +1,5 @@
 dpem_add_library(dp)
-target_link_libraries(dpem_dp PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(dpem_dp PUBLIC Eigen3::Eigen PRIVATE dpem::base OpenMP::OpenMP_CXX)
 # dpem/version.hpp, generated from the project's version.
 target_include_directories(dpem_dp PUBLIC "$<BUILD_INTERFACE:${DPEM_GENERATED_INCLUDE_DIR}>")
 # The inline and template code of the headers (look-ups, model helpers) must round as the library

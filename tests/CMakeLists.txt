@@ -71,6 +71,8 @@ function(dpem_add_unoptimized_kernel_tests folder)
                        TEST_FILTER "${arg_FILTER}")
 endfunction()
 
+# (Eigen only for the folders' shared precompiled header.)
+dpem_add_test_folder(base dpem::base Eigen3::Eigen)
 dpem_add_test_folder(dp dpem::dp)
 # (Less the two slowest, 50 s at -O0 between them; the others reach every kernel.)
 dpem_add_unoptimized_kernel_tests(dp

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "dpem/base/atomic_file.hpp"
+
 namespace dpem::dp::detail {
 
 namespace {
@@ -188,7 +190,7 @@ bool SweepCheckpoint::Due(int k) const {
 
 void SweepCheckpoint::Save(const SweepCounters& c, StageTables& tables) {
   const std::string& path = options_.path;
-  const std::string temp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  const std::string temp = base::TemporaryNameFor(path).string();
   const auto fail = [&](const std::string& what) {
     const std::string reason = std::strerror(errno);
     std::remove(temp.c_str());

@@ -1,13 +1,14 @@
 #include "dpem/models/mat_writer.hpp"
 
 #include <matio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+
+#include "dpem/base/atomic_file.hpp"
 
 namespace dpem::models {
 
@@ -142,16 +143,8 @@ std::string MatFieldName(const std::string& name) {
 void WriteMatFile(const std::filesystem::path& path,
                   const std::vector<std::pair<std::string, MatValue>>& variables,
                   MatVersion version) {
-  std::error_code ec;
-  if (path.has_parent_path()) {
-    std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) {
-      throw std::runtime_error(path.parent_path().string() +
-                               ": cannot create the folder: " + ec.message());
-    }
-  }
-  const std::filesystem::path temp =
-      path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  base::CreateParentFolder(path);
+  const std::filesystem::path temp = base::TemporaryNameFor(path);
   mat_t* mat = Mat_CreateVer(temp.c_str(), nullptr,
                              version == MatVersion::kV73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
   if (mat == nullptr) throw std::runtime_error(temp.string() + ": cannot create the MAT-file");
@@ -169,14 +162,11 @@ void WriteMatFile(const std::filesystem::path& path,
   }
   Mat_Close(mat);
   if (!ok) {
-    std::filesystem::remove(temp, ec);
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
     throw std::runtime_error(path.string() + ": writing the variable '" + failed + "' failed");
   }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw std::runtime_error(path.string() + ": cannot replace the file: " + ec.message());
-  }
+  base::CommitTemporary(temp, path);
 }
 
 }  // namespace dpem::models

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dpem/base/atomic_file.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
 #include "dpem/version.hpp"
@@ -136,12 +137,12 @@ void WriteSdpFiles(const std::filesystem::path& dir, const SdpResult& result,
     throw std::invalid_argument("WriteSdpFiles: the result has no policy (" +
                                 result.solution.BriefReport() + ")");
   }
-  problems::WriteFileAtomically(dir / "policy.csv", PolicyCsv(*result.policy));
-  problems::WriteFileAtomically(dir / "driver_states.csv", DriverStatesCsv(result.policy->driver));
-  problems::WriteFileAtomically(dir / "transitions.csv", TransitionsCsv(result.policy->driver));
+  base::WriteFileAtomically(dir / "policy.csv", PolicyCsv(*result.policy));
+  base::WriteFileAtomically(dir / "driver_states.csv", DriverStatesCsv(result.policy->driver));
+  base::WriteFileAtomically(dir / "transitions.csv", TransitionsCsv(result.policy->driver));
   nlohmann::json stats = StatisticsJson(result);
   stats.update(extra);
-  problems::WriteFileAtomically(dir / "statistics.json", stats.dump(2) + "\n");
+  base::WriteFileAtomically(dir / "statistics.json", stats.dump(2) + "\n");
 }
 
 }  // namespace dpem::sdp

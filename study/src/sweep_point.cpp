@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "dpem/base/atomic_file.hpp"
 #include "dpem/controllers/compare.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
@@ -119,14 +120,13 @@ nlohmann::json SolvePoint(const SweepPlan& plan, int64_t i, int threads,
     const SolveRun solved = SolveBuiltin(*run.problem, cycle, request);
     SetFigures(solved.summary, &row);
     if (!folder.empty()) {
-      problems::WriteFileAtomically(folder / "summary.json", solved.summary_json.dump(2) + "\n");
+      base::WriteFileAtomically(folder / "summary.json", solved.summary_json.dump(2) + "\n");
       if (dp::HasTrajectory(solved.solution.status)) {
-        problems::WriteFileAtomically(folder / "trajectory.csv",
-                                      problems::TrajectoryCsv(cycle, solved.solution.trajectory));
+        base::WriteFileAtomically(folder / "trajectory.csv",
+                                  problems::TrajectoryCsv(cycle, solved.solution.trajectory));
       }
-      problems::WriteFileAtomically(
-          folder / "run.toml",
-          ResolvedRunToml(run.values, *run.problem, cycle_spec, options, nullptr));
+      base::WriteFileAtomically(folder / "run.toml", ResolvedRunToml(run.values, *run.problem,
+                                                                     cycle_spec, options, nullptr));
     }
   } catch (const RunStopped&) {
     throw;  // the sweep's, not the point's
