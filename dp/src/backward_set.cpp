@@ -85,9 +85,17 @@ int64_t NdShiftChunk(const Options& options, int64_t nu) {
   return nodes >= 8 ? nodes / 8 * 8 : nodes;
 }
 
-int64_t StatesPerBlock(const Problem& problem, const Options& options) {
+// States per block: as many as block_pairs allows, and with several threads spread evenly over a
+// multiple of the thread count of blocks no larger, so that the threads end a stage together
+// (1001 states in blocks of 40 were 25 full blocks and one of a state: one thread idle for most
+// of a block at the end of every stage).
+int64_t StatesPerBlock(const Problem& problem, const Options& options, int threads) {
   const int64_t nu = problem.inputs.num_combinations();
-  return std::clamp<int64_t>(options.block_pairs / nu, 1, PointsPerStage(problem, options));
+  const int64_t points = PointsPerStage(problem, options);
+  const int64_t most = std::clamp<int64_t>(options.block_pairs / nu, 1, points);
+  if (threads <= 1) return most;
+  const int64_t blocks = ((points + most - 1) / most + threads - 1) / threads * threads;
+  return std::max<int64_t>(1, (points + blocks - 1) / blocks);
 }
 
 }  // namespace
@@ -97,7 +105,7 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
   BackwardFootprint f;
   const int64_t nodes = problem.grid.num_nodes();
   const int64_t nu = problem.inputs.num_combinations();
-  f.states_per_block = StatesPerBlock(problem, options);
+  f.states_per_block = StatesPerBlock(problem, options, threads);
   const int64_t capacity = f.states_per_block * nu;
   const int64_t tables = store_tables ? problem.num_stages + 1 : 2;
   const int64_t table_sets = options.boundary == Boundary::kLevelSet ? 2 : 1;  // J, and V
@@ -120,7 +128,7 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
   const int dims = problem.grid.dims();
   const int64_t nu = problem.inputs.num_combinations();
   const int64_t points = PointsPerStage(problem, options);
-  const int64_t states_per_block = StatesPerBlock(problem, options);
+  const int64_t states_per_block = StatesPerBlock(problem, options, threads);
   const int64_t capacity = states_per_block * nu;
   const int64_t num_blocks = (points + states_per_block - 1) / states_per_block;
 
