@@ -1,10 +1,14 @@
 #include "nd_floor.hpp"
 
+// The floor passes vectors only between inlined functions; the ABI note does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 
@@ -99,56 +103,163 @@ struct FloorAxis {
   int64_t stride;
 };
 
-// One stage of the floor over nodes [0, nodes): C continuous (uniform) states, the discrete ones
-// folded into a per-input offset.
+// The floor's vectors (GCC's vector extensions: AVX2 in the avx2 clone, SSE2 halves otherwise).
+using Vec = double __attribute__((vector_size(32)));
+using Mask = int64_t __attribute__((vector_size(32)));
+using Index = int32_t __attribute__((vector_size(16)));  // converts from Vec in one instruction
+
+inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
+inline __attribute__((always_inline)) Index SplatIndex(int32_t v) { return Index{v, v, v, v}; }
+
+// One node's least J + g among the inputs with V <= 0 (else the least V's), its V and input.
+struct NodeFloor {
+  double j, v;
+  uint32_t u;
+};
+
+// One node of the floor: C continuous (uniform) states at x, the discrete ones folded into a
+// per-input offset; four inputs per step, each lane locating its cell, weighting its 2^C corners
+// of J and V in one pass and keeping its own first least value, the lanes merged at the end (the
+// first input among equal values, as one input at a time would). The tail one input at a time
+// with the same operations.
 template <int C>
-void FloorStage(const FloorAxis* axes, const double* const* node_values, int64_t nodes,
-                const double* const* shift, const int64_t* label_offset, const double* cost,
-                int64_t nu, const double* j_next, const double* v_next, double* j_out,
-                double* v_out, uint32_t* policy, int threads) {
+inline __attribute__((always_inline)) NodeFloor FloorNodeBody(
+    const FloorAxis* axes, const double* x, const double* const* shift, const int32_t* offset,
+    const double* cost, int64_t nu, const double* __restrict j_next,
+    const double* __restrict v_next) {
+  const Vec zero = Splat(0.0), one = Splat(1.0), inf = Splat(kInf);
+  Vec at[C], lo[C], inverse_step[C], top[C];
+  Index last_cell[C], stride[C];
+  for (int i = 0; i < C; ++i) {
+    at[i] = Splat(x[i]);
+    lo[i] = Splat(axes[i].lo);
+    inverse_step[i] = Splat(axes[i].inverse_step);
+    top[i] = Splat(static_cast<double>(axes[i].last));
+    last_cell[i] = SplatIndex(axes[i].last - 1);
+    stride[i] = SplatIndex(static_cast<int32_t>(axes[i].stride));
+  }
+  Vec best = inf, best_u = Splat(-1.0), least_v = inf, least_value = inf, least_u = Splat(-1.0);
+  Vec lane_u = Vec{0.0, 1.0, 2.0, 3.0};
+  int64_t u = 0;
+  for (; u + 4 <= nu; u += 4) {
+    Index base;
+    std::memcpy(&base, offset + u, sizeof base);
+    Vec t[C];
+    for (int i = 0; i < C; ++i) {
+      Vec d;
+      std::memcpy(&d, shift[i] + u, sizeof d);
+      Vec s = (at[i] + d - lo[i]) * inverse_step[i];
+      s = s < zero ? zero : s;
+      s = s > top[i] ? top[i] : s;
+      Index cell = __builtin_convertvector(s, Index);
+      cell = cell > last_cell[i] ? last_cell[i] : cell;
+      t[i] = s - __builtin_convertvector(cell, Vec);
+      base += cell * stride[i];
+    }
+    Vec j = zero, v = zero;
+    for (int c = 0; c < (1 << C); ++c) {
+      Vec w = one;
+      Index corner = base;
+      for (int i = 0; i < C; ++i) {
+        const bool up = (c >> i) & 1;
+        w *= up ? t[i] : one - t[i];
+        if (up) corner += stride[i];
+      }
+      const Vec jc =
+          Vec{j_next[corner[0]], j_next[corner[1]], j_next[corner[2]], j_next[corner[3]]};
+      const Vec vc =
+          Vec{v_next[corner[0]], v_next[corner[1]], v_next[corner[2]], v_next[corner[3]]};
+      j += w * jc;
+      v += w * vc;
+    }
+    Vec g;
+    std::memcpy(&g, cost + u, sizeof g);
+    const Vec value = g + j;
+    const Mask better = (v <= zero) & (value < best);
+    best = better ? value : best;
+    best_u = better ? lane_u : best_u;
+    const Mask lower = v < least_v;
+    least_v = lower ? v : least_v;
+    least_value = lower ? value : least_value;
+    least_u = lower ? lane_u : least_u;
+    lane_u += Splat(4.0);
+  }
+  double b = kInf, lv = kInf, lval = kInf;
+  int64_t bu = -1, lu = -1;
+  for (int l = 0; l < 4; ++l) {
+    const auto lb = static_cast<int64_t>(best_u[l]), ll = static_cast<int64_t>(least_u[l]);
+    if (lb >= 0 && (best[l] < b || (best[l] == b && lb < bu))) {
+      b = best[l];
+      bu = lb;
+    }
+    if (ll >= 0 && (least_v[l] < lv || (least_v[l] == lv && ll < lu))) {
+      lv = least_v[l];
+      lval = least_value[l];
+      lu = ll;
+    }
+  }
+  for (; u < nu; ++u) {
+    int64_t base = offset[u];
+    double t[C];
+    for (int i = 0; i < C; ++i) {
+      double s = (x[i] + shift[i][u] - axes[i].lo) * axes[i].inverse_step;
+      s = s < 0.0 ? 0.0 : s;
+      s = s > axes[i].last ? axes[i].last : s;
+      const int cell = std::min(static_cast<int>(s), axes[i].last - 1);
+      t[i] = s - cell;
+      base += cell * axes[i].stride;
+    }
+    double j = 0.0, v = 0.0;
+    for (int c = 0; c < (1 << C); ++c) {
+      double w = 1.0;
+      int64_t corner = base;
+      for (int i = 0; i < C; ++i) {
+        const bool up = (c >> i) & 1;
+        w *= up ? t[i] : 1.0 - t[i];
+        if (up) corner += axes[i].stride;
+      }
+      j += w * j_next[corner];
+      v += w * v_next[corner];
+    }
+    const double value = cost[u] + j;
+    if (v <= 0.0 && value < b) {
+      b = value;
+      bu = u;
+    }
+    if (v < lv) {
+      lv = v;
+      lval = value;
+      lu = u;
+    }
+  }
+  return {bu >= 0 ? b : lval, lv, static_cast<uint32_t>(bu >= 0 ? bu : lu)};
+}
+
+#define DPEM_FLOOR_NODE(NAME, C)                                                                 \
+  __attribute__((target_clones("avx2", "default"))) NodeFloor NAME(                              \
+      const FloorAxis* axes, const double* x, const double* const* shift, const int32_t* offset, \
+      const double* cost, int64_t nu, const double* j_next, const double* v_next) {              \
+    return FloorNodeBody<C>(axes, x, shift, offset, cost, nu, j_next, v_next);                   \
+  }
+DPEM_FLOOR_NODE(FloorNode1, 1)
+DPEM_FLOOR_NODE(FloorNode2, 2)
+#undef DPEM_FLOOR_NODE
+
+// One stage of the floor over nodes [0, nodes), the nodes shared by the threads statically.
+void FloorStage(const FloorAxis* axes, int continuous, const double* const* node_values,
+                int64_t nodes, const double* const* shift, const int32_t* offset,
+                const double* cost, int64_t nu, const double* j_next, const double* v_next,
+                double* j_out, double* v_out, uint32_t* policy, int threads) {
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int64_t n = 0; n < nodes; ++n) {
-    double x[C];
-    for (int i = 0; i < C; ++i) x[i] = node_values[i][n];
-    double best = kInf, least_v = kInf, least_value = kInf;
-    int64_t best_u = -1, least_u = -1;
-    for (int64_t u = 0; u < nu; ++u) {
-      int64_t base = label_offset[u];
-      double t[C];
-      for (int i = 0; i < C; ++i) {
-        const FloorAxis& a = axes[i];
-        double s = (x[i] + shift[i][u] - a.lo) * a.inverse_step;
-        s = std::clamp(s, 0.0, static_cast<double>(a.last));
-        const int cell = std::min(static_cast<int>(s), a.last - 1);
-        t[i] = s - cell;
-        base += cell * a.stride;
-      }
-      double j = 0.0, v = 0.0;
-      for (int c = 0; c < (1 << C); ++c) {
-        double w = 1.0;
-        int64_t offset = 0;
-        for (int i = 0; i < C; ++i) {
-          const bool up = (c >> i) & 1;
-          w *= up ? t[i] : 1.0 - t[i];
-          offset += up ? axes[i].stride : 0;
-        }
-        j += w * j_next[base + offset];
-        v += w * v_next[base + offset];
-      }
-      const double value = cost[u] + j;
-      if (v <= 0.0 && value < best) {
-        best = value;
-        best_u = u;
-      }
-      if (v < least_v) {
-        least_v = v;
-        least_value = value;
-        least_u = u;
-      }
-    }
-    j_out[n] = best_u >= 0 ? best : least_value;
-    v_out[n] = least_v;
-    policy[n] = static_cast<uint32_t>(best_u >= 0 ? best_u : least_u);
+    double x[2];
+    for (int i = 0; i < continuous; ++i) x[i] = node_values[i][n];
+    const NodeFloor r = continuous == 1
+                            ? FloorNode1(axes, x, shift, offset, cost, nu, j_next, v_next)
+                            : FloorNode2(axes, x, shift, offset, cost, nu, j_next, v_next);
+    j_out[n] = r.j;
+    v_out[n] = r.v;
+    policy[n] = r.u;
   }
 }
 
@@ -178,8 +289,10 @@ double MultiStateFloorSeconds(const dp::Problem& problem, int threads) {
     for (int64_t n = 0; n < nodes; ++n) values[static_cast<std::size_t>(n)] = a[grid.Index(n, i)];
     node_values.push_back(std::move(values));
   }
+  if (axes.empty() || axes.size() > 2) return NAN;  // the floor has 1 or 2 continuous states
   std::vector<const double*> node_ptrs;
   for (auto& v : node_values) node_ptrs.push_back(v.data());
+  const std::vector<int32_t> offsets(label_offset.begin(), label_offset.end());
   const auto sn = static_cast<std::size_t>(nodes);
   std::vector<double> j[2] = {std::vector<double>(sn, 0.0), std::vector<double>(sn, 0.0)};
   std::vector<double> v[2] = {std::vector<double>(sn, -1.0), std::vector<double>(sn, -1.0)};
@@ -188,15 +301,9 @@ double MultiStateFloorSeconds(const dp::Problem& problem, int threads) {
   for (int k = problem.num_stages - 1; k >= 0; --k) {
     const int in = k & 1, out = in ^ 1;
     uint32_t* p = policy.data() + static_cast<std::size_t>(k) * sn;
-    if (axes.size() == 1) {
-      FloorStage<1>(axes.data(), node_ptrs.data(), nodes, shift.data(), label_offset.data(),
-                    s.cost.data(), s.nu, j[in].data(), v[in].data(), j[out].data(), v[out].data(),
-                    p, threads);
-    } else {
-      FloorStage<2>(axes.data(), node_ptrs.data(), nodes, shift.data(), label_offset.data(),
-                    s.cost.data(), s.nu, j[in].data(), v[in].data(), j[out].data(), v[out].data(),
-                    p, threads);
-    }
+    FloorStage(axes.data(), static_cast<int>(axes.size()), node_ptrs.data(), nodes, shift.data(),
+               offsets.data(), s.cost.data(), s.nu, j[in].data(), v[in].data(), j[out].data(),
+               v[out].data(), p, threads);
   }
   return Seconds(start);
 }

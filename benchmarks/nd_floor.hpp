@@ -10,12 +10,13 @@
 
 namespace dpem::bench {
 
-// The bare multi-state sweep: next states x + shift[u] on the continuous states (uniform axes,
-// clamped to the grid, no feasibility, no NaN) and next labels label[u] on the discrete ones,
-// multilinear interpolation of J and V in the same cell, stage cost cost[u], the level-set choice
-// (least J + g among V <= 0, else least V). The shifts, labels and costs are those of the
-// problem's model at one node of a stage of high demand (a constant-shift model). Times
-// num_stages sweeps over all nodes with `threads` threads; returns the seconds.
+// The bare multi-state sweep, four inputs per SIMD step: next states x + shift[u] on the
+// continuous states (uniform axes, clamped to the grid, no feasibility, no NaN) and next labels
+// label[u] on the discrete ones, multilinear interpolation of J and V in the same cell, stage
+// cost cost[u], the level-set choice (least J + g among V <= 0, else least V). The shifts, labels
+// and costs are those of the problem's model at one node of a stage of high demand (a
+// constant-shift model). Times num_stages sweeps over all nodes with `threads` threads; returns the
+// seconds.
 double MultiStateFloorSeconds(const dp::Problem& problem, int threads);
 
 // A generic 2-state problem with a final box: x0' = x0 + h (0.5 x1 + 0.5 u0),
