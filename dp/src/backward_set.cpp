@@ -330,7 +330,10 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
 
           for (int64_t s = 0; s < count; ++s) {
             const int64_t point = first + s;
-            stage_points.Values(k, point, ws.node_values.data());
+            for (int i = 0; i < dims; ++i) {  // the point's state, as the block holds it
+              ws.node_values[static_cast<std::size_t>(i)] =
+                  ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)];
+            }
             commit(point, ws.minimizer.Minimize(ws.x_next_ptrs.data(), ws.cost.data(),
                                                 ws.feasible.data(), s * nu, nu));
           }

@@ -92,12 +92,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   const double* fuel = pairs.stage_values + kFuel * stride;
   const double* feasible = pairs.stage_values + kFeasible * stride;
   const int32_t* index = pairs.input_index;
-  // Per pair where the caller gives the pairs' states, else (Model::reads_pair_states) the
-  // group's.
-  const double* soc = pairs.x != nullptr ? pairs.x[0] : nullptr;
-  auto soc_of_pair = [&](int64_t p) {
-    return soc != nullptr ? soc[p] : pairs.group_state(0, p / pairs.num_set_inputs);
-  };
+  // The SOC is read per group (Model::reads_pair_states): pairs.x may be null.
   double* soc_next = pairs.x_next[0];
   if (constant_battery && pairs.num_set_inputs == stride) {
     // Groups run through the combinations in order: contiguous loops the compiler vectorizes,
@@ -117,7 +112,7 @@ void EvaluateSocPairs(const models::Battery& battery, bool constant_battery, con
   } else if (constant_battery) {
     for (int64_t p = 0; p < pairs.size; ++p) {
       const int32_t i = index[p];
-      soc_next[p] = soc_of_pair(p) + first[i];
+      soc_next[p] = pairs.group_state(0, p / pairs.num_set_inputs) + first[i];
       pairs.cost[p] = fuel[i];
       pairs.feasible[p] = feasible[i] != 0.0;
     }

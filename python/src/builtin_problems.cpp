@@ -50,11 +50,7 @@ std::shared_ptr<SolveRecord> Solve(const BuiltinProblem& bp, const models::Cycle
   };
   study::SolveRun run = study::SolveBuiltin(problem, cycle, request);
   run.solution.options.progress = nullptr;  // its handle was valid only during the solve
-  if (run.solution.status == dp::Status::kInvalidInput) throw py::value_error(run.solution.message);
-  if (run.solution.status == dp::Status::kTooLarge) {
-    PyErr_SetString(PyExc_MemoryError, run.solution.message.c_str());
-    throw py::error_already_set();
-  }
+  RaiseForStatus(run.solution.status, run.solution.message);
   auto record = std::make_shared<SolveRecord>();
   record->solution = std::move(run.solution);
   record->problem = run.problem;

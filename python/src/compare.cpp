@@ -9,7 +9,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -143,13 +142,7 @@ py::tuple CompareBuiltin(const BuiltinProblem& bp, const models::Cycle& cycle, i
                                        registry, compare_options.soc_valuation, CheckPythonSignals);
   }
   for (const ctl::ComparedController& c : comparison.controllers) {
-    if (c.summary.status == dp::Status::kInvalidInput) {
-      throw py::value_error(c.name + ": " + c.summary.message);
-    }
-    if (c.summary.status == dp::Status::kTooLarge) {
-      PyErr_SetString(PyExc_MemoryError, (c.name + ": " + c.summary.message).c_str());
-      throw py::error_already_set();
-    }
+    RaiseForStatus(c.summary.status, c.name + ": " + c.summary.message);
   }
   py::list runs;
   for (const ctl::ComparedController& c : comparison.controllers) {

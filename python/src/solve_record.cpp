@@ -20,6 +20,14 @@ std::function<void(int, int)> PythonProgress(py::handle callback) {
   };
 }
 
+void RaiseForStatus(dp::Status status, const std::string& message) {
+  if (status == dp::Status::kInvalidInput) throw py::value_error(message);
+  if (status == dp::Status::kTooLarge) {
+    PyErr_SetString(PyExc_MemoryError, message.c_str());
+    throw py::error_already_set();
+  }
+}
+
 dp::Solution SolveReleasingGil(const dp::Problem& problem, dp::Options options,
                                py::object progress) {
   options.progress = PythonProgress(progress);
@@ -29,11 +37,7 @@ dp::Solution SolveReleasingGil(const dp::Problem& problem, dp::Options options,
     s = dp::Solve(problem, options);
   }
   s.options.progress = nullptr;  // its handle is valid only during the solve
-  if (s.status == dp::Status::kInvalidInput) throw py::value_error(s.message);
-  if (s.status == dp::Status::kTooLarge) {
-    PyErr_SetString(PyExc_MemoryError, s.message.c_str());
-    throw py::error_already_set();
-  }
+  RaiseForStatus(s.status, s.message);
   return s;
 }
 

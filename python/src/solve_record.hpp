@@ -46,6 +46,10 @@ std::function<void(int, int)> PythonProgress(pybind11::handle callback);
 // ECMS and PMP (ControllerContext::check_interrupt), which run without the GIL.
 void CheckPythonSignals();
 
+// Raises what Python users get for a solve that could not run: ValueError for bad input,
+// MemoryError for a problem too large, `message` as the text; returns for every other status.
+void RaiseForStatus(dp::Status status, const std::string& message);
+
 // Runs dp::Solve with the GIL released (the model takes it back per call), turns
 // KeyboardInterrupt into an abort between stages, and raises for bad input (ValueError) or a
 // problem too large (MemoryError). A Python exception raised inside the model propagates as it
