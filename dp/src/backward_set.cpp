@@ -8,6 +8,8 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -75,6 +77,15 @@ int64_t PointsPerStage(const Problem& problem, const Options& options) {
   return problem.grid.num_nodes() + (fixed_lines ? 2 : 0);
 }
 
+// The points this process evaluates per stage: all, or its slab (Options::distribution).
+int64_t OwnPoints(const Problem& problem, const Options& options) {
+  if (!options.distribution) return PointsPerStage(problem, options);
+  const int rank = options.distribution->rank();
+  const std::vector<int64_t> slabs =
+      NodeSlabs(problem.grid.num_nodes(), options.distribution->size());
+  return slabs[static_cast<std::size_t>(rank) + 1] - slabs[static_cast<std::size_t>(rank)];
+}
+
 // Nodes per chunk of a stage on the discrete-shift path (NdShift), whose nodes need no per-pair
 // arrays: a few thousand pairs (microseconds), so that the threads finish a stage within a chunk
 // of each other; a multiple of 8 nodes where it can be, so that two threads' chunks share fewer
@@ -91,7 +102,7 @@ int64_t NdShiftChunk(const Options& options, int64_t nu) {
 // of a block at the end of every stage).
 int64_t StatesPerBlock(const Problem& problem, const Options& options, int threads) {
   const int64_t nu = problem.inputs.num_combinations();
-  const int64_t points = PointsPerStage(problem, options);
+  const int64_t points = std::max<int64_t>(1, OwnPoints(problem, options));
   const int64_t most = std::clamp<int64_t>(options.block_pairs / nu, 1, points);
   if (threads <= 1) return most;
   const int64_t blocks = ((points + most - 1) / most + threads - 1) / threads * threads;
@@ -107,10 +118,15 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
   const int64_t nu = problem.inputs.num_combinations();
   f.states_per_block = StatesPerBlock(problem, options, threads);
   const int64_t capacity = f.states_per_block * nu;
-  const int64_t tables = store_tables ? problem.num_stages + 1 : 2;
   const int64_t table_sets = options.boundary == Boundary::kLevelSet ? 2 : 1;  // J, and V
-  f.table_bytes = PolicyTable::BytesFor(problem.num_stages, nodes, nu) +
-                  table_sets * (tables * nodes * 8 + nodes * 8);  // J_0 (V_0) kept
+  // Distributed, a process keeps the policy and stored stages of its slab, and the whole of two
+  // stages to interpolate and exchange.
+  const int64_t own = options.distribution ? OwnPoints(problem, options) : nodes;
+  const int64_t stage_bytes =
+      options.distribution ? 2 * nodes * 8 + (store_tables ? problem.num_stages + 1 : 0) * own * 8
+                           : (store_tables ? problem.num_stages + 1 : 2) * nodes * 8;
+  f.table_bytes = PolicyTable::BytesFor(problem.num_stages, own, nu) +
+                  table_sets * (stage_bytes + nodes * 8);  // J_0 (V_0) kept
   if (options.boundary == Boundary::kLine) f.table_bytes += (problem.num_stages + 1) * 6 * 8;
   f.workspace_bytes = threads * (Workspace::Bytes(problem, f.states_per_block, capacity) +
                                  NdMinimizer::CellBytes(problem, options)) +
@@ -127,12 +143,15 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
   const int n_stages = problem.num_stages;
   const int dims = problem.grid.dims();
   const int64_t nu = problem.inputs.num_combinations();
-  const int64_t points = PointsPerStage(problem, options);
   const int64_t states_per_block = StatesPerBlock(problem, options, threads);
   const int64_t capacity = states_per_block * nu;
-  const int64_t num_blocks = (points + states_per_block - 1) / states_per_block;
-
   StageTables tables(problem, options, store_tables);
+  // The points of this process: every point, or its slab of the nodes.
+  Distribution* const distribution = options.distribution.get();
+  const int64_t first_point = tables.first_point();
+  const int64_t end_point = distribution ? tables.end_point() : PointsPerStage(problem, options);
+  const int64_t num_blocks = (end_point - first_point + states_per_block - 1) / states_per_block;
+
   InputTable inputs(problem, capacity);
   // Each thread allocates its own workspace, so that its buffers come from that thread's
   // allocator arena and pages: none shares a cache line with another thread's.
@@ -218,7 +237,7 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
       // other twice a stage. A node reads all of its combination's inputs and any cell, so a
       // chunk waits for the parts still in hand (every part was claimed before it, by a thread
       // that is doing it): a few microseconds at most, where a barrier waited for the slowest.
-      const int64_t nodes = problem.grid.num_nodes();  // the stage's points
+      const int64_t nodes = end_point - first_point;  // the stage's points of this process
       const int64_t chunk = NdShiftChunk(options, nu);
       const int64_t num_chunks = (nodes + chunk - 1) / chunk;
       const int64_t parts = nd_shift.num_parts();
@@ -253,8 +272,8 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
           try {
             ws.minimizer.SetStage(k + 1, next_table, next_level, nullptr);
             const int64_t c = task - parts;
-            const int64_t end = std::min(nodes, (c + 1) * chunk);
-            for (int64_t node = c * chunk; node < end; ++node) {
+            const int64_t end = first_point + std::min(nodes, (c + 1) * chunk);
+            for (int64_t node = first_point + c * chunk; node < end; ++node) {
               const NodeResult r =
                   ws.minimizer.MinimizeNdShift(nd_shift, node, nd_shift.ContinuousValue(node));
               const double* x = nd_shift.NodeValues(node);
@@ -279,8 +298,8 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
         Workspace& ws = *workspaces[static_cast<std::size_t>(omp_get_thread_num())];
         try {
           ws.minimizer.SetStage(k + 1, next_table, next_level, use_line ? &next_line : nullptr);
-          const int64_t first = b * states_per_block;
-          const int64_t count = std::min(states_per_block, points - first);
+          const int64_t first = first_point + b * states_per_block;
+          const int64_t count = std::min(states_per_block, end_point - first);
           const int64_t size = count * nu;
           auto commit_at = [&](int64_t point, const double* x, const NodeResult& r) {
             const NodeResult ruled = tables.ApplyRules(k, point, x, r, ws.minimizer.level());
@@ -344,6 +363,20 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
         }
       }
     }
+    if (distribution != nullptr) {
+      // The stage's verdicts are those of all processes, and so are its tables; every process
+      // stops where any has failed, so that none waits for the others for ever.
+      int64_t counts[3] = {feasible_points, input_points, error ? 1 : 0};
+      distribution->Sum(counts, 3);
+      feasible_points = counts[0];
+      input_points = counts[1];
+      if (counts[2] > 0 && !error) {
+        error = std::make_exception_ptr(std::runtime_error(
+            "process " + std::to_string(distribution->rank()) + " stopped at stage " +
+            std::to_string(k) + ", where another process's evaluation failed"));
+      }
+      if (!error) tables.Exchange(k);
+    }
     if (error) break;
     if (feasible_points == 0 && unreachable_stage < 0) unreachable_stage = k;
     if (input_points == 0) {
@@ -362,6 +395,7 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
   const int64_t workspace_bytes =
       EstimateFootprint(problem, options, threads, store_tables).workspace_bytes;
   const int64_t line_pairs = line_evaluator ? line_evaluator->pairs_evaluated() : 0;
+  if (distribution != nullptr) distribution->Sum(&pairs, 1);  // every process's pairs
   BackwardResult result =
       tables.Finish(infeasible_stage, unreachable_stage, pairs + line_pairs, workspace_bytes);
   result.line_evaluations = line_evaluator ? line_evaluator->points_evaluated() : 0;

@@ -5,12 +5,11 @@
 
 namespace dpem::dp::detail {
 
-PolicyController::PolicyController(const Problem& problem,
-                                   std::shared_ptr<const PolicyTable> policy,
+PolicyController::PolicyController(const Problem& problem, std::shared_ptr<StageRows> rows,
                                    const Options& options,
                                    std::shared_ptr<const BoundaryLines> lines)
     : problem_(problem),
-      policy_(std::move(policy)),
+      rows_(std::move(rows)),
       interpolation_(options.interpolation),
       lines_(std::move(lines)),
       locator_(problem.grid, options.interpolation, 0.0),
@@ -41,7 +40,7 @@ bool PolicyController::GridCorners(int k, std::span<const double> x) {
         weight *= upper ? ti : 1.0 - ti;
       }
     }
-    const uint32_t combination = policy_->Get(k, base + offsets[c]);
+    const uint32_t combination = rows_->Policy(k, base + offsets[c]);
     if (combination == PolicyTable::kInfeasible) continue;
     corners_.push_back({weight, combination});
   }
@@ -55,7 +54,7 @@ bool PolicyController::LineCorners(int k, double x) {
   auto input = [&](int64_t point) {
     if (!s.respaced && point == s.lower_point) return s.lower_input;
     if (!s.respaced && point == s.upper_point) return s.upper_input;
-    return policy_->Get(k, point);
+    return rows_->Policy(k, point);
   };
   const bool nearest = interpolation_ == Interpolation::kNearest;
   const double right_weight = nearest ? (b.t > 0.5 ? 1.0 : 0.0) : b.t;
@@ -168,13 +167,11 @@ bool PolicyController::DecideByPolicy(const Stage& stage, std::span<const double
 ReoptimizingController::ReoptimizingController(const Problem& problem,
                                                std::shared_ptr<const Problem> minimized,
                                                const Options& options,
-                                               std::shared_ptr<const CostToGoTables> tables,
-                                               std::shared_ptr<const CostToGoTables> level_set,
+                                               std::shared_ptr<StageRows> rows,
                                                std::shared_ptr<const BoundaryLines> lines)
     : problem_(problem),
       minimized_(std::move(minimized)),
-      tables_(std::move(tables)),
-      level_set_(std::move(level_set)),
+      rows_(std::move(rows)),
       lines_(std::move(lines)),
       cost_sign_(options.maximize ? -1.0 : 1.0),
       signed_costs_(cost_sign_ < 0.0 ? static_cast<std::size_t>(problem.inputs.num_combinations())
@@ -195,7 +192,8 @@ bool ReoptimizingController::Decide(const Stage& stage, std::span<const double> 
   const StageEvaluation& e = evaluator.EvaluateGrid(k, x, /*with_signals=*/false);
   const bool use_line = lines_ != nullptr && k + 1 < problem_.num_stages;
   if (use_line) next_line_ = LineStage::At(*lines_, k + 1);
-  minimizer_.SetStage(k + 1, tables_->stage(k + 1), level_set_ ? level_set_->stage(k + 1) : nullptr,
+  minimizer_.SetStage(k + 1, rows_->CostToGo(k + 1),
+                      rows_->has_level_set() ? rows_->Level(k + 1) : nullptr,
                       use_line ? &next_line_ : nullptr);
   x_next_ptrs_.clear();
   for (const auto& v : e.x_next) x_next_ptrs_.push_back(v.data());

@@ -73,6 +73,20 @@ std::string Options::Validate() const {
     return "Options.checkpoint: checkpoints are written by the set implementation (kSet), not the "
            "scalar reference";
   }
+  if (distribution != nullptr) {
+    if (implementation != Implementation::kSet) {
+      return "Options.distribution: a solve over several processes runs the set implementation "
+             "(set), not the scalar reference";
+    }
+    if (boundary == Boundary::kLine) {
+      return "Options.distribution: the boundary line (line) solves one state, which one process "
+             "does; use boundary none or levelset over several processes";
+    }
+    if (!checkpoint.path.empty()) {
+      return "Options.checkpoint: a solve over several processes keeps no checkpoint (each "
+             "process holds only its slab of the policy)";
+    }
+  }
   if (memory_limit_bytes < 0) {
     e << "Options.memory_limit_bytes: expected 0 (automatic) or a positive count, got "
       << memory_limit_bytes;

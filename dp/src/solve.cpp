@@ -12,6 +12,7 @@
 #include "detail/optimal_controllers.hpp"
 #include "detail/sweep_checkpoint.hpp"
 #include "dpem/dp/available_memory.hpp"
+#include "dpem/dp/distribution.hpp"
 #include "dpem/dp/solver.hpp"
 
 namespace dpem::dp {
@@ -119,7 +120,18 @@ double InitialCostToGo(const Problem& problem, const Options& options,
   return j0(problem.initial_state.data());
 }
 
+std::shared_ptr<detail::StageRows> Rows(const Problem& problem, const Solution& solution,
+                                        std::shared_ptr<const PolicyTable> policy,
+                                        std::shared_ptr<const CostToGoTables> cost_to_go,
+                                        std::shared_ptr<const CostToGoTables> level_set) {
+  return std::make_shared<detail::StageRows>(
+      problem.grid.num_nodes(), problem.inputs.num_combinations(), std::move(policy),
+      std::move(cost_to_go), std::move(level_set),
+      solution.node_slabs.empty() ? nullptr : solution.options.distribution, solution.node_slabs);
+}
+
 // The DP controller, on the problem's minimization form (null where the problem is its own).
+// Of a distributed solve every process must make it and run it alike (the rows are gathered).
 std::unique_ptr<Controller> OptimalController(const Problem& problem,
                                               std::shared_ptr<const Problem> minimized,
                                               const Solution& solution) {
@@ -133,12 +145,14 @@ std::unique_ptr<Controller> OptimalController(const Problem& problem,
     if (options.boundary == Boundary::kLevelSet && !solution.level_set) {
       throw std::invalid_argument("MakeOptimalController: the level set needs its stored tables");
     }
-    return std::make_unique<detail::ReoptimizingController>(problem, std::move(minimized), options,
-                                                            solution.cost_to_go, solution.level_set,
-                                                            solution.boundary_lines);
+    return std::make_unique<detail::ReoptimizingController>(
+        problem, std::move(minimized), options,
+        Rows(problem, solution, nullptr, solution.cost_to_go, solution.level_set),
+        solution.boundary_lines);
   }
-  return std::make_unique<detail::PolicyController>(problem, solution.policy, options,
-                                                    solution.boundary_lines);
+  return std::make_unique<detail::PolicyController>(
+      problem, Rows(problem, solution, solution.policy, nullptr, nullptr), options,
+      solution.boundary_lines);
 }
 
 }  // namespace
@@ -169,7 +183,10 @@ Solution Solve(const Problem& problem, const Options& options) {
   const bool store = StoresTables(options);
   const int64_t needed = EstimateSolveBytes(problem, options);
   const int64_t limit = MemoryLimitBytes(options.memory_limit_bytes);
-  if (needed > limit) {
+  int64_t too_large = needed > limit ? 1 : 0;
+  // Every process refuses where any must, or the others would wait for it in the sweep.
+  if (options.distribution) options.distribution->Sum(&too_large, 1);
+  if (too_large > 0) {
     sol.status = Status::kTooLarge;
     sol.message =
         "the tables and workspace need " + GiB(needed) + " (" +
@@ -206,11 +223,18 @@ Solution Solve(const Problem& problem, const Options& options) {
   st.line_evaluations = back.line_evaluations;
   st.resumed_stage = back.resumed_stage;
   st.checkpoints_written = back.checkpoints_written;
+  st.num_processes = options.distribution ? options.distribution->size() : 1;
+  st.exchange_bytes = back.exchange_bytes;
+  st.exchange_seconds = back.exchange_seconds;
   const int64_t table_sets = back.initial_level.empty() ? 1 : 2;
-  st.table_bytes = back.policy->bytes() +
-                   table_sets * (static_cast<int64_t>(back.initial_table.size()) * 8 +
-                                 (back.tables ? static_cast<int64_t>(back.tables->values.size()) * 8
-                                              : 2 * problem.grid.num_nodes() * 8));
+  const int64_t rolling = !back.tables || options.distribution ? 2 * problem.grid.num_nodes() : 0;
+  st.table_bytes =
+      back.policy->bytes() +
+      table_sets * (static_cast<int64_t>(back.initial_table.size()) * 8 + rolling * 8 +
+                    (back.tables ? static_cast<int64_t>(back.tables->values.size()) * 8 : 0));
+  if (options.distribution) {
+    sol.node_slabs = dp::NodeSlabs(problem.grid.num_nodes(), options.distribution->size());
+  }
   sol.policy = back.policy;
   sol.cost_to_go = back.tables;
   sol.level_set = back.level_tables;
@@ -254,8 +278,12 @@ Solution Solve(const Problem& problem, const Options& options) {
   st.pairs_evaluated += sim.pairs_evaluated;
   if (auto* pc = dynamic_cast<detail::PolicyController*>(controller.get())) {
     st.forward_fallbacks = pc->fallbacks();
+    st.exchange_bytes += pc->rows().exchange_bytes();
+    st.exchange_seconds += pc->rows().exchange_seconds();
   } else if (auto* rc = dynamic_cast<detail::ReoptimizingController*>(controller.get())) {
     st.forward_fallbacks = rc->fallbacks();
+    st.exchange_bytes += rc->rows().exchange_bytes();
+    st.exchange_seconds += rc->rows().exchange_seconds();
   }
   sol.trajectory = std::move(sim.trajectory);
   sol.final_state = sol.trajectory.states.row(problem.num_stages).transpose();

@@ -1,28 +1,38 @@
 #include "detail/stage_tables.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
 namespace dpem::dp::detail {
 
 namespace {
 
-std::shared_ptr<CostToGoTables> MakeTables(int stages, int64_t nodes, double fill) {
+std::shared_ptr<CostToGoTables> MakeTables(int stages, int64_t first, int64_t nodes, double fill) {
   auto t = std::make_shared<CostToGoTables>();
   t->num_stages = stages;
+  t->first_node = first;
   t->num_nodes = nodes;
   t->values.assign(static_cast<std::size_t>((stages + 1) * nodes), fill);
   return t;
 }
 
-BackwardResult MakeResult(const Problem& problem, const Options& options, bool store) {
+std::vector<int64_t> SlabsOf(const Problem& problem, const Options& options) {
+  const int ranks = options.distribution ? options.distribution->size() : 1;
+  return NodeSlabs(problem.grid.num_nodes(), ranks);
+}
+
+// The policy and stored tables of the nodes [first, end) (all of them for one process).
+BackwardResult MakeResult(const Problem& problem, const Options& options, bool store, int64_t first,
+                          int64_t end) {
   BackwardResult r;
   const int n = problem.num_stages;
   const int64_t nodes = problem.grid.num_nodes();
-  r.policy = std::make_shared<PolicyTable>(n, nodes, problem.inputs.num_combinations());
-  if (store) r.tables = MakeTables(n, nodes, options.infeasible_cost);
+  const int64_t slab = end - first;
+  r.policy = std::make_shared<PolicyTable>(n, slab, problem.inputs.num_combinations());
+  if (store) r.tables = MakeTables(n, first, slab, options.infeasible_cost);
   if (store && options.boundary == Boundary::kLevelSet) {
-    r.level_tables = MakeTables(n, nodes, std::numeric_limits<double>::infinity());
+    r.level_tables = MakeTables(n, first, slab, std::numeric_limits<double>::infinity());
   }
   if (options.boundary == Boundary::kLine) {
     auto lines = std::make_shared<BoundaryLines>();
@@ -61,9 +71,14 @@ StageTables::StageTables(const Problem& problem, const Options& options, bool st
       store_(store_tables),
       level_set_(options.boundary == Boundary::kLevelSet),
       nodes_(problem.grid.num_nodes()),
-      result_(MakeResult(problem, options, store_tables)),
+      distribution_(options.distribution.get()),
+      slabs_(SlabsOf(problem, options)),
+      first_(distribution_ ? slabs_[static_cast<std::size_t>(distribution_->rank())] : 0),
+      end_(distribution_ ? slabs_[static_cast<std::size_t>(distribution_->rank()) + 1] : nodes_),
+      rolling_(!store_tables || distribution_ != nullptr),
+      result_(MakeResult(problem, options, store_tables, first_, end_)),
       points_(problem, result_.lines.get()) {
-  if (!store_) {
+  if (rolling_) {
     for (auto& b : buffers_) b.assign(static_cast<std::size_t>(nodes_), infeasible_);
     if (level_set_) {
       for (auto& b : level_buffers_) {
@@ -74,14 +89,35 @@ StageTables::StageTables(const Problem& problem, const Options& options, bool st
 }
 
 double* StageTables::table(int k) {
-  if (store_) return result_.tables->values.data() + static_cast<std::size_t>(k * nodes_);
+  if (!rolling_) return result_.tables->values.data() + static_cast<std::size_t>(k * nodes_);
   return buffers_[k & 1].data();
 }
 
 double* StageTables::level(int k) {
   if (!level_set_) return nullptr;
-  if (store_) return result_.level_tables->values.data() + static_cast<std::size_t>(k * nodes_);
+  if (!rolling_) {
+    return result_.level_tables->values.data() + static_cast<std::size_t>(k * nodes_);
+  }
   return level_buffers_[k & 1].data();
+}
+
+void StageTables::Exchange(int k) {
+  if (distribution_ == nullptr) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int64_t received = (nodes_ - (end_ - first_)) * 8;
+  distribution_->AllGather(table(k), slabs_);
+  result_.exchange_bytes += received;
+  if (level_set_) {
+    distribution_->AllGather(level(k), slabs_);
+    result_.exchange_bytes += received;
+  }
+  result_.exchange_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!store_) return;
+  const auto slab = static_cast<std::size_t>(end_ - first_);
+  const auto at = static_cast<std::size_t>(k) * slab;
+  std::copy_n(table(k) + first_, slab, result_.tables->values.data() + at);
+  if (level_set_) std::copy_n(level(k) + first_, slab, result_.level_tables->values.data() + at);
 }
 
 bool StageTables::NodeAllowed(int k, const double* x) const {
@@ -122,7 +158,7 @@ int StageTables::Commit(int k, int64_t point, const NodeResult& r) {
   if (level_set_) {
     table(k)[point] = j;
     level(k)[point] = r.level;
-    if (has_input) result_.policy->Set(k, point, r.combination);
+    if (has_input) result_.policy->Set(k, point - first_, r.combination);
     return (has_input && j < infeasible_ ? kHasInput : 0) | (r.level <= 0.0 ? kFeasible : 0);
   }
   const bool feasible = r.cost_to_go < infeasible_ && has_input;
@@ -141,7 +177,7 @@ int StageTables::Commit(int k, int64_t point, const NodeResult& r) {
     return flags;
   }
   table(k)[point] = feasible ? j : infeasible_;
-  if (feasible) result_.policy->Set(k, point, r.combination);
+  if (feasible) result_.policy->Set(k, point - first_, r.combination);
   if (lines != nullptr && lines->respaced) {
     // Re-spaced, the lines are the first and the last point.
     const auto ks = static_cast<std::size_t>(k);
@@ -187,6 +223,12 @@ void StageTables::FillTerminal(NodeMinimizer& minimizer) {
     points_.Values(n, point, x.data());
     jn[point] = arrival.At(ptrs.data(), 0);
     if (vn != nullptr) vn[point] = minimizer.level().Distance(n, x.data());
+  }
+  if (store_ && rolling_) {  // distributed: every process has computed the whole of J_N
+    const auto slab = static_cast<std::size_t>(end_ - first_);
+    const auto at = static_cast<std::size_t>(n) * slab;
+    std::copy_n(jn + first_, slab, result_.tables->values.data() + at);
+    if (vn != nullptr) std::copy_n(vn + first_, slab, result_.level_tables->values.data() + at);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "bitwise.hpp"
+#include "distributed.hpp"
 #include "dpem/dp.hpp"
 #include "final_state_problems.hpp"
 
@@ -479,4 +480,33 @@ TEST(Consistency, NdFastPathEqualsTheGeneralCodeBitwise) {
     }
   }
   EXPECT_GT(checked, variants / 2);  // most reach the box: the comparisons are not vacuous
+}
+
+// Options::distribution: each process sweeps its slab of the nodes and the tables are exchanged
+// after every stage; every process's solution is that of one process, over 2 processes and 3
+// (whose slabs differ in size), for both forward modes, both boundary methods and the block
+// path, the fast multi-state path and both forward runs.
+TEST(Consistency, DistributedSolvesGiveTheBytesOfOneProcess) {
+  int reached = 0, variants = 0;
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    for (auto forward : {dp::ForwardMode::kReoptimize, dp::ForwardMode::kInterpolatePolicy}) {
+      for (bool store : {false, true}) {
+        dp::Options o;
+        o.boundary = boundary;
+        o.forward = forward;
+        o.store_cost_to_go = store;
+        o.num_threads = 2;
+        o.min_pairs_per_thread = 0;
+        o.block_pairs = 100;  // several blocks per process and stage
+        SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(forward) +
+                     (store ? " stored" : ""));
+        for (const dp::Problem& p :
+             {TwoTanks(), Coupled(3, true, true), Coupled(2, false, false)}) {
+          reached += dp::testing::ExpectDistributedBitwise(p, o).ok() ? 1 : 0;
+          ++variants;
+        }
+      }
+    }
+  }
+  EXPECT_GT(reached, variants / 2);  // most reach the box: the trajectories are compared
 }

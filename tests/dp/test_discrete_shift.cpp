@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bitwise.hpp"
+#include "distributed.hpp"
 #include "dpem/dp.hpp"
 
 namespace dp = dpem::dp;
@@ -179,4 +180,22 @@ TEST(DiscreteShift, ThreadsSharingTheStagePreparationGiveTheSameBytes) {
       dp::testing::ExpectBitwise(general, dp::Solve(p, fast));
     }
   }
+}
+
+TEST(DiscreteShift, ADistributedSolveGivesTheBytesOfOneProcess) {
+  // The shifted stages' nodes in chunks of each process's slab, the stage preparation done by
+  // every process, the tables exchanged: over 2 and 3 processes as on one.
+  int reached = 0;
+  for (bool flag : {false, true}) {
+    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+      dp::Options o;
+      o.boundary = boundary;
+      o.num_threads = 2;
+      o.min_pairs_per_thread = 0;
+      o.block_pairs = 81;  // chunks of 3 nodes
+      SCOPED_TRACE(std::string(flag ? "flag " : "") + dp::ToString(boundary));
+      reached += dp::testing::ExpectDistributedBitwise(ModeShift(flag, true), o).ok() ? 1 : 0;
+    }
+  }
+  EXPECT_GE(reached, 2);
 }

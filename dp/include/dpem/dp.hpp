@@ -4,6 +4,7 @@
 #include "dpem/dp/auto_grid.hpp"
 #include "dpem/dp/axis.hpp"
 #include "dpem/dp/boundary_lines.hpp"
+#include "dpem/dp/distribution.hpp"
 #include "dpem/dp/grid_check.hpp"
 #include "dpem/dp/input_grid.hpp"
 #include "dpem/dp/lambda_model.hpp"

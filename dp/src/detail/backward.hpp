@@ -28,8 +28,10 @@ struct BackwardResult {
   int64_t pairs_evaluated = 0;
   int64_t workspace_bytes = 0;
   int64_t line_evaluations = 0;  // states evaluated to find the boundary lines
-  int resumed_stage = -1;         // Options::checkpoint: the stage the sweep resumed after
+  int resumed_stage = -1;        // Options::checkpoint: the stage the sweep resumed after
   int checkpoints_written = 0;
+  int64_t exchange_bytes = 0;     // Options::distribution: table entries received, in bytes
+  double exchange_seconds = 0.0;  // and the time spent in the exchanges
 };
 
 // Bytes of the tables and workspace a sweep allocates (the memory check runs before any of it).

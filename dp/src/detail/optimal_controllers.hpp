@@ -9,6 +9,7 @@
 #include "detail/interpolator.hpp"
 #include "detail/line_stage.hpp"
 #include "detail/node_minimizer.hpp"
+#include "detail/stage_rows.hpp"
 #include "dpem/dp/simulate.hpp"
 #include "dpem/dp/solution.hpp"
 
@@ -18,13 +19,15 @@ class PolicyController final : public Controller {
  public:
   // `lines` (boundary line only) makes the lines interpolation nodes of the policy, as they are of
   // the cost-to-go. Of `options` it uses the interpolation, exact_final_stages and maximize.
-  PolicyController(const Problem& problem, std::shared_ptr<const PolicyTable> policy,
-                   const Options& options, std::shared_ptr<const BoundaryLines> lines);
+  // `rows` gives the policy.
+  PolicyController(const Problem& problem, std::shared_ptr<StageRows> rows, const Options& options,
+                   std::shared_ptr<const BoundaryLines> lines);
   std::string name() const override { return "dp"; }
   void Reset(const Problem&) override { fallbacks_ = 0; }
   bool Decide(const Stage& stage, std::span<const double> x, StageEvaluator& evaluator,
               std::span<double> u) override;
   int64_t fallbacks() const { return fallbacks_; }
+  const StageRows& rows() const { return *rows_; }
 
  private:
   struct Corner {
@@ -44,7 +47,7 @@ class PolicyController final : public Controller {
   bool LineCorners(int k, double x);
 
   const Problem& problem_;
-  std::shared_ptr<const PolicyTable> policy_;
+  std::shared_ptr<StageRows> rows_;
   Interpolation interpolation_;
   std::shared_ptr<const BoundaryLines> lines_;
   Interpolator locator_;
@@ -59,24 +62,23 @@ class PolicyController final : public Controller {
 
 class ReoptimizingController final : public Controller {
  public:
-  // `level_set` (level set) and `lines` (boundary line) are null for the plain method.
-  // `minimized` is the problem's minimization form (detail::MinimizationForm), or null; the
-  // stored tables are those of the form.
+  // `rows` gives the stored cost-to-go and, for the level set, V. `lines` (boundary line) is
+  // null for the other methods. `minimized` is the problem's minimization form
+  // (detail::MinimizationForm), or null; the stored tables are those of the form.
   ReoptimizingController(const Problem& problem, std::shared_ptr<const Problem> minimized,
-                         const Options& options, std::shared_ptr<const CostToGoTables> tables,
-                         std::shared_ptr<const CostToGoTables> level_set,
+                         const Options& options, std::shared_ptr<StageRows> rows,
                          std::shared_ptr<const BoundaryLines> lines);
   std::string name() const override { return "dp"; }
   void Reset(const Problem&) override { fallbacks_ = 0; }
   bool Decide(const Stage& stage, std::span<const double> x, StageEvaluator& evaluator,
               std::span<double> u) override;
   int64_t fallbacks() const { return fallbacks_; }
+  const StageRows& rows() const { return *rows_; }
 
  private:
   const Problem& problem_;
   std::shared_ptr<const Problem> minimized_;  // kept alive for the minimizer
-  std::shared_ptr<const CostToGoTables> tables_;
-  std::shared_ptr<const CostToGoTables> level_set_;
+  std::shared_ptr<StageRows> rows_;
   std::shared_ptr<const BoundaryLines> lines_;
   double cost_sign_;                  // -1 to maximize: the evaluator's costs are rewards
   std::vector<double> signed_costs_;  // the evaluator's costs times cost_sign_

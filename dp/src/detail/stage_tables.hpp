@@ -10,6 +10,7 @@
 #include "detail/level_set.hpp"
 #include "detail/node_minimizer.hpp"
 #include "detail/stage_points.hpp"
+#include "dpem/dp/distribution.hpp"
 
 namespace dpem::dp::detail {
 
@@ -29,6 +30,15 @@ class StageTables {
   // Whether every stage's J (and V) is kept, or only those of k and k+1.
   bool stores_every_stage() const { return store_; }
   bool level_set() const { return level_set_; }
+
+  // The points this process evaluates: every point, or with Options::distribution its slab of
+  // the nodes (slabs()[rank] to slabs()[rank + 1]).
+  int64_t first_point() const { return first_; }
+  int64_t end_point() const { return end_; }
+  const std::vector<int64_t>& slabs() const { return slabs_; }
+  // Distributed: fills the other processes' slabs of J_k (and V_k) once this one's are committed,
+  // and keeps this slab of them where every stage is stored. Does nothing for one process.
+  void Exchange(int k);
 
   // The rules of stage k on the minimum r found at a point (state x): outside the per-stage
   // bounds or the boundary lines a point is infeasible; for the level set the bounds enter V.
@@ -60,6 +70,11 @@ class StageTables {
   bool store_;
   bool level_set_;
   int64_t nodes_;
+  Distribution* distribution_;
+  std::vector<int64_t> slabs_;
+  int64_t first_, end_;
+  // J_k and V_k in the two rolling buffers (every stage's are kept elsewhere, or not at all).
+  bool rolling_;
   std::vector<double> buffers_[2];
   std::vector<double> level_buffers_[2];
   BackwardResult result_;

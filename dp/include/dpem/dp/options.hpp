@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -13,6 +14,8 @@
 #include "dpem/dp/checkpoint.hpp"
 
 namespace dpem::dp {
+
+class Distribution;  // dpem/dp/distribution.hpp
 
 enum class Interpolation {
   kLinear,   // multilinear interpolation of the cost-to-go in all states
@@ -143,6 +146,14 @@ struct Options {
   // Save the backward sweep's state every few stages, and continue a killed sweep from it (the
   // set implementation; the result is the same bytes as an uninterrupted sweep's).
   CheckpointOptions checkpoint;
+
+  // One problem over several processes (MPI ranks; see dpem/dp/distribution.hpp): every process
+  // calls Solve with the same problem and options and its own rank's Distribution; each
+  // evaluates its slab of the nodes and keeps the policy and stored cost-to-go of that slab, the
+  // tables of every stage are exchanged, and every process runs the same forward simulation. The
+  // solution is the same bytes as one process's. The set implementation, boundary none or the
+  // level set, no checkpoint. Null: one process.
+  std::shared_ptr<Distribution> distribution;
 
   // Describes the first bad field by name, or returns "" when all are valid.
   std::string Validate() const;

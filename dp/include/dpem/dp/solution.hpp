@@ -34,13 +34,21 @@ struct Statistics {
   // started at the last stage), and how many checkpoints this solve wrote.
   int resumed_stage = -1;
   int checkpoints_written = 0;
+  // Options::distribution: the processes, and what this one received of the other processes'
+  // slabs of the tables (backward exchanges and the forward run's rows), in bytes and seconds.
+  // table_bytes and workspace_bytes are then this process's.
+  int num_processes = 1;
+  int64_t exchange_bytes = 0;
+  double exchange_seconds = 0.0;
   double total_seconds() const { return backward_seconds + forward_seconds; }
   int64_t peak_bytes() const { return table_bytes + workspace_bytes; }
 };
 
-// The cost-to-go J_k of every stage k = 0..N (row-major: stage, then node).
+// The cost-to-go J_k of every stage k = 0..N (row-major: stage, then node) at the nodes
+// first_node .. first_node + num_nodes - 1: every node, or a distributed solve's slab.
 struct CostToGoTables {
   int num_stages = 0;
+  int64_t first_node = 0;
   int64_t num_nodes = 0;
   std::vector<double> values;  // (num_stages + 1) * num_nodes
   const double* stage(int k) const {
@@ -54,7 +62,8 @@ struct Solution {
   Status status = Status::kInvalidInput;
   std::string message;
   // For kInfeasible: the last stage at which no grid state can reach the final set (so none can at
-  // any earlier stage either), or -1 when the grid is feasible but x0 lies outside its feasible set.
+  // any earlier stage either), or -1 when the grid is feasible but x0 lies outside its feasible
+  // set.
   int infeasible_stage = -1;
 
   double cost = kNaN;                // of the forward simulation: sum of g_k plus G_N(x_N)
@@ -66,7 +75,10 @@ struct Solution {
   Statistics statistics;
   Options options;  // as used
 
+  // The optimal input of every stage and node; of a distributed solve, that of this process's
+  // slab: nodes node_slabs[rank] .. node_slabs[rank + 1] - 1 (node_slabs is empty otherwise).
   std::shared_ptr<const PolicyTable> policy;
+  std::vector<int64_t> node_slabs;
   std::shared_ptr<const CostToGoTables> cost_to_go;  // only with store_cost_to_go or kReoptimize
   // Level set: the table V_k of every stage, the distance to the final box (<= 0 where it can be
   // reached), with the same storage rule as cost_to_go. Its cost-to-go stays finite where V > 0:

@@ -1,0 +1,137 @@
+// A solve over several processes (Options::distribution): the slabs, the refusals, and what
+// every process does when the model fails on one, when the problem is infeasible or too large.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "distributed.hpp"
+#include "dpem/dp.hpp"
+#include "dpem/dp/distribution.hpp"
+
+namespace dp = dpem::dp;
+
+namespace {
+
+// x0' = x0 + h u, x1' = x1 (x1 a parameter the grid spans), cost u^2 + x1; throws at stage
+// `throw_stage` where x1 = 1 (the last nodes: the last process's slab).
+class LineModel final : public dp::Model {
+ public:
+  explicit LineModel(int throw_stage = -1) : throw_stage_(throw_stage) {}
+  int num_states() const override { return 2; }
+  int num_inputs() const override { return 1; }
+  void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
+    for (int64_t i = 0; i < p.size; ++i) {
+      if (s.k == throw_stage_ && p.x[1][i] == 1.0) throw std::runtime_error("the model failed");
+      p.x_next[0][i] = p.x[0][i] + s.h * p.u[0][i];
+      p.x_next[1][i] = p.x[1][i];
+      p.cost[i] = p.u[0][i] * p.u[0][i] + p.x[1][i];
+    }
+  }
+
+ private:
+  int throw_stage_;
+};
+
+dp::Problem Line(int throw_stage = -1, double final_lower = 0.5) {
+  dp::Problem p;
+  p.model = std::make_shared<LineModel>(throw_stage);
+  p.grid =
+      dp::StateGrid({dp::Axis::Uniform(0.0, 1.0, 11), dp::Axis::Uniform(0.0, 1.0, 5)}, {"x", "p"});
+  p.inputs = dp::InputGrid({dp::Input::Continuous("u", dp::Axis::Uniform(0.0, 0.1, 3))});
+  p.num_stages = 6;
+  p.final_lower = Eigen::Vector2d(final_lower, -INFINITY);
+  p.final_upper = Eigen::Vector2d(INFINITY, INFINITY);
+  p.initial_state = Eigen::Vector2d(0.2, 0.25);
+  return p;
+}
+
+}  // namespace
+
+TEST(Distribution, SlabsAreContiguousAndAsEvenAsWholeNodesAllow) {
+  EXPECT_EQ(dp::NodeSlabs(10, 1), (std::vector<int64_t>{0, 10}));
+  EXPECT_EQ(dp::NodeSlabs(10, 3), (std::vector<int64_t>{0, 4, 7, 10}));
+  EXPECT_EQ(dp::NodeSlabs(55, 2), (std::vector<int64_t>{0, 28, 55}));
+  EXPECT_EQ(dp::NodeSlabs(2, 3), (std::vector<int64_t>{0, 1, 2, 2}));  // a process may have none
+  EXPECT_THROW(dp::NodeSlabs(10, 0), std::invalid_argument);
+}
+
+TEST(Distribution, TheSolveOfOneProcessIsKeptAndEveryNodeBelongsToOneSlab) {
+  // x0 from 0.2 to at least 0.5 in 6 stages of at most 0.1: u = 0.05 at every stage is the
+  // cheapest (a convex cost, a fixed total), 6 * 0.05^2 + 6 * 0.25 (p = 0.25 throughout).
+  dp::Options o;
+  o.forward = dp::ForwardMode::kReoptimize;
+  const dp::Solution one = dp::testing::ExpectDistributedBitwise(Line(), o, {2, 3, 4, 7});
+  ASSERT_TRUE(one.ok()) << one.message;
+  EXPECT_NEAR(one.cost, 6 * 0.05 * 0.05 + 6 * 0.25, 1e-12);
+}
+
+TEST(Distribution, AProcessHoldsItsSlabAndCountsWhatItReceives) {
+  const dp::Problem p = Line();
+  dp::Options o;
+  o.forward = dp::ForwardMode::kInterpolatePolicy;
+  o.exact_final_stages = 0;  // the run reads each stage's policy row once
+  const dp::Solution one = dp::Solve(p, o);
+  const dp::testing::DistributedRun run = dp::testing::SolveOverProcesses(p, o, 3);
+  const int64_t nodes = 55, stages = 6;
+  const std::vector<int64_t> slabs = {0, 19, 37, 55};
+  for (int r = 0; r < 3; ++r) {
+    const dp::Solution& s = run.solutions[static_cast<std::size_t>(r)];
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.node_slabs, slabs);
+    EXPECT_EQ(s.statistics.num_processes, 3);
+    const int64_t others = nodes - (slabs[r + 1] - slabs[r]);
+    // J_k of stages N-1 .. 0 (8 bytes), and the forward run's policy row of every stage (3
+    // inputs: 1 byte per node).
+    EXPECT_EQ(s.statistics.exchange_bytes, stages * others * 8 + stages * others * 1);
+    // The policy of its slab only (1 byte per node and stage); the same J tables as one process.
+    EXPECT_EQ(one.statistics.table_bytes - s.statistics.table_bytes, stages * others);
+  }
+}
+
+TEST(Distribution, AModelThatFailsOnOneProcessStopsEveryProcess) {
+  dp::Options o;
+  const dp::testing::DistributedRun run = dp::testing::SolveOverProcesses(Line(3), o, 3);
+  for (int r = 0; r < 3; ++r) {
+    ASSERT_TRUE(run.errors[static_cast<std::size_t>(r)]) << "process " << r << " went on";
+    try {
+      std::rethrow_exception(run.errors[static_cast<std::size_t>(r)]);
+    } catch (const std::runtime_error& e) {
+      const std::string message = e.what();
+      if (r == 2) {  // the slab where p = 1
+        EXPECT_EQ(message, "the model failed");
+      } else {
+        EXPECT_EQ(message, "process " + std::to_string(r) +
+                               " stopped at stage 3, where another process's evaluation failed");
+      }
+    }
+  }
+}
+
+TEST(Distribution, EveryProcessGivesTheSameVerdictOnAnInfeasibleOrTooLargeProblem) {
+  // x0 cannot rise from 0.2 to 0.9 by 6 * 0.1: no grid state of stage 0 reaches the box.
+  dp::Options o;
+  const dp::Solution one = dp::testing::ExpectDistributedBitwise(Line(-1, 0.9), o);
+  EXPECT_EQ(one.status, dp::Status::kInfeasible);
+  // The memory check, which one process alone could fail, is every process's.
+  o.memory_limit_bytes = 1;
+  const dp::testing::DistributedRun run = dp::testing::SolveOverProcesses(Line(), o, 2);
+  for (const dp::Solution& s : run.solutions) EXPECT_EQ(s.status, dp::Status::kTooLarge);
+}
+
+TEST(Distribution, WhatOneProcessDoesAloneIsRefusedByName) {
+  dp::Options o;
+  o.distribution = std::make_shared<dp::testing::SharedMemoryDistribution>(
+      std::make_shared<dp::testing::SharedMemoryHub>(1), 0);
+  o.implementation = dp::Implementation::kScalar;
+  EXPECT_NE(o.Validate().find("Options.distribution"), std::string::npos) << o.Validate();
+  o.implementation = dp::Implementation::kSet;
+  o.boundary = dp::Boundary::kLine;
+  EXPECT_NE(o.Validate().find("Options.distribution"), std::string::npos) << o.Validate();
+  o.boundary = dp::Boundary::kNone;
+  o.checkpoint.path = "sweep.ckpt";
+  EXPECT_NE(o.Validate().find("Options.checkpoint"), std::string::npos) << o.Validate();
+  o.checkpoint.path.clear();
+  EXPECT_EQ(o.Validate(), "");
+}
