@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -7,6 +8,7 @@
 
 #include "checkpoint_flags.hpp"
 #include "commands.hpp"
+#include "dpem/dp/distribution.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
@@ -17,10 +19,39 @@
 #include "report.hpp"
 #include "result_folder.hpp"
 #include "run_file.hpp"
+#include "solve_mpi.hpp"
 
 namespace dpem::cli {
 
-int RunSolve(const SolveFlags& flags) {
+namespace {
+
+// A distributed solve's record: every process's memory and exchanges (the processes' counters
+// gathered by a sum of one slot each).
+nlohmann::json DistributedRecord(const dp::Solution& solution, dp::Distribution& distribution) {
+  const int ranks = distribution.size();
+  const auto r = static_cast<std::size_t>(distribution.rank());
+  std::vector<int64_t> peak(static_cast<std::size_t>(ranks)), received(peak.size());
+  peak[r] = solution.statistics.peak_bytes();
+  received[r] = solution.statistics.exchange_bytes;
+  distribution.Sum(peak.data(), ranks);
+  distribution.Sum(received.data(), ranks);
+  return {{"processes", ranks},
+          {"node_slabs", solution.node_slabs},
+          {"peak_bytes_per_process", peak},
+          {"exchange_bytes_per_process", received},
+          {"exchange_time_s_process_0", solution.statistics.exchange_seconds}};
+}
+
+std::string MiB(int64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+  return text;
+}
+
+// The solve, on one process or as one rank of a distributed solve (`distribution` not null):
+// every rank checks and solves alike, rank 0 alone prints and writes.
+int SolveOnRanks(const SolveFlags& flags, const std::shared_ptr<dp::Distribution>& distribution) {
+  const bool writes = distribution == nullptr || distribution->rank() == 0;
   CheckOutput(flags.out, true);
   CheckCheckpointFlags(flags);
   std::unique_ptr<problems::PowertrainProblem> problem = LoadProblem(flags);
@@ -28,8 +59,9 @@ int RunSolve(const SolveFlags& flags) {
   dp::Options options = MakeOptions(*problem, flags);
   MemoryBudget budget(flags.max_memory);
   budget.CheckBeforeBuild(*problem, cycle, flags, options);
+  options.distribution = distribution;
   std::optional<ResultFolder> out;
-  if (!flags.out.empty() && !IsMatOutput(flags.out)) out.emplace(flags.out, "solve");
+  if (writes && !flags.out.empty() && !IsMatOutput(flags.out)) out.emplace(flags.out, "solve");
   study::SolveRequest request;
   request.grids = {flags.state_points, flags.input_points};
   request.auto_grid = flags.auto_grid;
@@ -87,6 +119,19 @@ int RunSolve(const SolveFlags& flags) {
   ThrowIfInterrupted("the forward run");
   if (!flags.quiet) std::fputs(FormatSummary(solved.summary).c_str(), stdout);
   nlohmann::json& j = solved.summary_json;
+  if (distribution && solution.status != dp::Status::kInvalidInput) {
+    j["distributed"] = DistributedRecord(solution, *distribution);
+    if (!flags.quiet) {
+      const auto& peak = j["distributed"]["peak_bytes_per_process"];
+      const auto& received = j["distributed"]["exchange_bytes_per_process"];
+      std::printf(
+          "distributed over %d processes: peak memory %s (process 0) to %s, received %s "
+          "(process 0) of the others' tables\n",
+          distribution->size(), MiB(peak[0].get<int64_t>()).c_str(),
+          MiB(*std::max_element(peak.begin(), peak.end())).c_str(),
+          MiB(received[0].get<int64_t>()).c_str());
+    }
+  }
   if (!flags.checkpoint.empty()) {
     const int resumed = solution.statistics.resumed_stage;
     j["checkpoint"] = {{"file", CheckpointFile(flags)},
@@ -94,7 +139,7 @@ int RunSolve(const SolveFlags& flags) {
                        {"resumed_after_stage", resumed >= 0 ? nlohmann::json(resumed) : nullptr},
                        {"written", solution.statistics.checkpoints_written}};
   }
-  if (!flags.out.empty() && !out) {
+  if (writes && !flags.out.empty() && !out) {
     ThrowIfInterrupted("writing the results");
     WriteSolveMat(flags.out, j, cycle, solution, ParseMatVersion(flags.mat_version));
     if (!flags.quiet) std::printf("wrote %s\n", flags.out.c_str());
@@ -132,6 +177,25 @@ int RunSolve(const SolveFlags& flags) {
     return kInfeasible;
   }
   return kOptimal;
+}
+
+}  // namespace
+
+int RunSolve(const SolveFlags& flags) {
+  SolveRanks ranks;
+  if (ranks.size() == 1) return SolveOnRanks(flags, nullptr);
+  SolveFlags quiet = flags;
+  quiet.quiet = ranks.rank() != 0 || flags.quiet;
+  try {
+    return SolveOnRanks(quiet, ranks.distribution());
+  } catch (const UsageError&) {
+    if (ranks.rank() == 0) throw;
+    return kBadInput;  // every rank found the same fault in the input: rank 0 names it
+  } catch (const std::exception& e) {
+    if (ranks.rank() == 0) throw;  // main prints it, with its exit code
+    std::fprintf(stderr, "dpem: process %d: %s\n", ranks.rank(), e.what());
+    return kFailure;
+  }
 }
 
 }  // namespace dpem::cli

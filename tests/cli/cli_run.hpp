@@ -14,11 +14,11 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-// Runs `dpem ARGS` (DPEM_BINARY) with OpenMP threads that sleep rather than spin when idle, since
-// tests share the machine.
-inline CliRun Dpem(const std::string& args) {
+// Runs `LAUNCHER dpem ARGS` (DPEM_BINARY; the launcher such as "mpirun -n 2 ", or "") with
+// OpenMP threads that sleep rather than spin when idle, since tests share the machine.
+inline CliRun DpemUnder(const std::string& launcher, const std::string& args) {
   const std::string command =
-      "OMP_WAIT_POLICY=passive " + std::string(DPEM_BINARY) + " " + args + " 2>&1";
+      "OMP_WAIT_POLICY=passive " + launcher + std::string(DPEM_BINARY) + " " + args + " 2>&1";
   CliRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -28,5 +28,7 @@ inline CliRun Dpem(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline CliRun Dpem(const std::string& args) { return DpemUnder("", args); }
 
 }  // namespace dpem::testing
