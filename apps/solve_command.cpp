@@ -30,16 +30,22 @@ namespace {
 nlohmann::json DistributedRecord(const dp::Solution& solution, dp::Distribution& distribution) {
   const int ranks = distribution.size();
   const auto r = static_cast<std::size_t>(distribution.rank());
-  std::vector<int64_t> peak(static_cast<std::size_t>(ranks)), received(peak.size());
+  std::vector<int64_t> peak(static_cast<std::size_t>(ranks)), received(peak.size()),
+      exchange_ns(peak.size());
   peak[r] = solution.statistics.peak_bytes();
   received[r] = solution.statistics.exchange_bytes;
+  exchange_ns[r] = static_cast<int64_t>(solution.statistics.exchange_seconds * 1e9);
   distribution.Sum(peak.data(), ranks);
   distribution.Sum(received.data(), ranks);
+  distribution.Sum(exchange_ns.data(), ranks);
+  std::vector<double> exchange_s;
+  for (int64_t ns : exchange_ns) exchange_s.push_back(static_cast<double>(ns) * 1e-9);
+  // The time in the exchanges includes the wait for the slowest process.
   return {{"processes", ranks},
           {"node_slabs", solution.node_slabs},
           {"peak_bytes_per_process", peak},
           {"exchange_bytes_per_process", received},
-          {"exchange_time_s_process_0", solution.statistics.exchange_seconds}};
+          {"exchange_time_s_per_process", exchange_s}};
 }
 
 std::string MiB(int64_t bytes) {
