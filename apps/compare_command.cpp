@@ -14,6 +14,7 @@
 #include "plots.hpp"
 #include "result_folder.hpp"
 #include "run_file.hpp"
+#include "solve_mpi.hpp"
 
 namespace dpem::cli {
 
@@ -82,6 +83,7 @@ void WriteComparison(ResultFolder& out, const ctl::Comparison& c,
 }  // namespace
 
 int RunCompare(const CompareFlags& flags) {
+  RefuseSeveralRanks("compare");
   const SolveFlags& f = flags.solve;
   CheckOutput(f.out, true);
   const ctl::ControllerRegistry registry = CompareRegistry(flags.train_cycles);

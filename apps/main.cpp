@@ -17,6 +17,7 @@
 #include "result_folder.hpp"
 #include "run_file.hpp"
 #include "sdp_command.hpp"
+#include "solve_mpi.hpp"
 
 namespace {
 
@@ -256,7 +257,10 @@ int main(int argc, char** argv) {
     if (run->parsed()) return RunRunFile(run_flags);
     if (sweep->parsed()) return RunSweep(sweep_flags);
     if (info->parsed()) return RunInfo(info_problem, info_run_file);
-    if (sdp->parsed()) return RunSdp(sdp_flags);
+    if (sdp->parsed()) {
+      RefuseSeveralRanks("sdp");
+      return RunSdp(sdp_flags);
+    }
   } catch (const dpem::study::RunError& e) {  // UsageError among them
     std::fprintf(stderr, "dpem: error: %s\n", e.what());
     return kBadInput;

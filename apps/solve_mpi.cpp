@@ -92,6 +92,14 @@ SolveRanks::SolveRanks() {
 #endif
 }
 
+void RefuseSeveralRanks(const char* command) {
+  if (!LaunchedByMpi() || LauncherSize() <= 1) return;
+  throw UsageError(std::string("dpem ") + command +
+                   " runs on one process, and every rank of this mpirun would run all of it: "
+                   "over MPI ranks, dpem solve splits one problem, and dpem sweep distributes "
+                   "the points of a sweep (comparisons among them, [run] command = \"compare\")");
+}
+
 SolveRanks::~SolveRanks() {
 #ifdef DPEM_HAVE_MPI
   int started = 0;

@@ -28,4 +28,8 @@ class SolveRanks {
   std::shared_ptr<dp::Distribution> distribution_;
 };
 
+// Refuses (UsageError) a command that one process runs whole, under a launcher of several ranks:
+// every rank would run all of it and write the same files.
+void RefuseSeveralRanks(const char* command);
+
 }  // namespace dpem::cli

@@ -91,6 +91,14 @@ TEST_F(DistributedSolve, WhatOneProcessMustDoIsRefusedOnEveryRank) {
   EXPECT_FALSE(fs::exists(dir_ / "refused"));
 }
 
+TEST_F(DistributedSolve, ACommandThatOneProcessRunsWholeIsRefusedUnderSeveralRanks) {
+  const dpem::testing::CliRun run =
+      Ranks(2, "compare parallel --cycle ece15 -q --no-plots --out " + (dir_ / "cmp").string());
+  EXPECT_EQ(run.exit_code, 2) << run.out;
+  EXPECT_NE(run.out.find("dpem compare runs on one process"), std::string::npos) << run.out;
+  EXPECT_FALSE(fs::exists(dir_ / "cmp"));
+}
+
 #endif
 
 }  // namespace
