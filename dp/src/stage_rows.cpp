@@ -2,8 +2,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 namespace dpem::dp::detail {
+
+namespace {
+
+// A batch's rows of one table take at most this many bytes (and at least one stage).
+constexpr int64_t kBatchBytes = int64_t{4} << 20;
+constexpr int kMostBatchStages = 64;
+
+}  // namespace
 
 StageRows::StageRows(int64_t num_nodes, int64_t num_combinations,
                      std::shared_ptr<const PolicyTable> policy,
@@ -20,35 +29,62 @@ StageRows::StageRows(int64_t num_nodes, int64_t num_combinations,
   const auto r = static_cast<std::size_t>(distribution_->rank());
   first_ = slabs_[r];
   own_ = slabs_[r + 1] - slabs_[r];
-  if (policy_) policy_row_ = PolicyTable(1, num_nodes_, num_combinations);
-  if (cost_to_go_) cost_row_.resize(static_cast<std::size_t>(num_nodes_));
-  if (level_set_) level_row_.resize(static_cast<std::size_t>(num_nodes_));
+  batch_stages_ = static_cast<int>(
+      std::clamp<int64_t>(kBatchBytes / std::max<int64_t>(1, num_nodes_ * 8), 1, kMostBatchStages));
+  const auto rows = static_cast<std::size_t>(batch_stages_ * num_nodes_);
+  if (policy_) policy_rows_ = PolicyTable(batch_stages_, num_nodes_, num_combinations);
+  if (cost_to_go_) cost_rows_.resize(rows);
+  if (level_set_) level_rows_.resize(rows);
 }
 
-void StageRows::GatherPolicy(int k) {
+template <class OwnSlab>
+void StageRows::Gather(int k, int last_stage, int width, OwnSlab own, Batch& batch, uint8_t* rows) {
   const auto t0 = std::chrono::steady_clock::now();
-  const int width = policy_->bytes_per_entry();
-  const std::span<const uint8_t> own = policy_->StageBytes(k, k + 1);
-  std::copy(own.begin(), own.end(), policy_row_.StageBytes(0, 1).data() + first_ * width);
-  distribution_->AllGather(policy_row_.StageBytes(0, 1).data(), width, slabs_);
-  policy_stage_ = k;
-  exchange_bytes_ += (num_nodes_ - own_) * width;
+  const int count = std::min(batch_stages_, last_stage + 1 - k);
+  // Each process's slabs of the batch's stages lie together, so that one collective gathers
+  // them; then they are put in rows of every node.
+  std::vector<int64_t> offsets(slabs_.size());
+  for (std::size_t r = 0; r < slabs_.size(); ++r) offsets[r] = slabs_[r] * count;
+  batch.scratch.resize(static_cast<std::size_t>(num_nodes_ * count * width));
+  const auto w = static_cast<std::size_t>(width);
+  for (int j = 0; j < count; ++j) {
+    std::memcpy(batch.scratch.data() + static_cast<std::size_t>(first_ * count + j * own_) * w,
+                own(k + j), static_cast<std::size_t>(own_) * w);
+  }
+  distribution_->AllGather(batch.scratch.data(), width, offsets);
+  for (std::size_t r = 0; r + 1 < slabs_.size(); ++r) {
+    const int64_t first = slabs_[r], size = slabs_[r + 1] - slabs_[r];
+    for (int j = 0; j < count; ++j) {
+      std::memcpy(rows + static_cast<std::size_t>(j * num_nodes_ + first) * w,
+                  batch.scratch.data() + static_cast<std::size_t>(first * count + j * size) * w,
+                  static_cast<std::size_t>(size) * w);
+    }
+  }
+  batch.first = k;
+  batch.count = count;
+  exchange_bytes_ += (num_nodes_ - own_) * count * width;
   exchange_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-const double* StageRows::Row(int k, const CostToGoTables& tables, std::vector<double>& row,
-                             int* stage) {
+void StageRows::GatherPolicy(int k) {
+  const int width = policy_->bytes_per_entry();
+  Gather(
+      k, policy_->num_stages() - 1, width,
+      [&](int j) { return policy_->StageBytes(j, j + 1).data(); }, policy_batch_,
+      policy_rows_.StageBytes(0, batch_stages_).data());
+}
+
+const double* StageRows::Row(int k, const CostToGoTables& tables, Batch& batch,
+                             std::vector<double>& rows) {
   if (!distribution_) return tables.stage(k);
-  if (*stage != k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::copy_n(tables.stage(k), own_, row.data() + first_);
-    distribution_->AllGather(row.data(), slabs_);
-    *stage = k;
-    exchange_bytes_ += (num_nodes_ - own_) * 8;
-    exchange_seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!batch.Holds(k)) {
+    Gather(
+        k, tables.num_stages, 8,
+        [&](int j) { return reinterpret_cast<const uint8_t*>(tables.stage(j)); }, batch,
+        reinterpret_cast<uint8_t*>(rows.data()));
   }
-  return row.data();
+  return rows.data() +
+         static_cast<std::size_t>(k - batch.first) * static_cast<std::size_t>(num_nodes_);
 }
 
 }  // namespace dpem::dp::detail

@@ -34,13 +34,13 @@ class LineModel final : public dp::Model {
   int throw_stage_;
 };
 
-dp::Problem Line(int throw_stage = -1, double final_lower = 0.5) {
+dp::Problem Line(int throw_stage = -1, double final_lower = 0.5, int stages = 6) {
   dp::Problem p;
   p.model = std::make_shared<LineModel>(throw_stage);
   p.grid =
       dp::StateGrid({dp::Axis::Uniform(0.0, 1.0, 11), dp::Axis::Uniform(0.0, 1.0, 5)}, {"x", "p"});
   p.inputs = dp::InputGrid({dp::Input::Continuous("u", dp::Axis::Uniform(0.0, 0.1, 3))});
-  p.num_stages = 6;
+  p.num_stages = stages;
   p.final_lower = Eigen::Vector2d(final_lower, -INFINITY);
   p.final_upper = Eigen::Vector2d(INFINITY, INFINITY);
   p.initial_state = Eigen::Vector2d(0.2, 0.25);
@@ -65,6 +65,30 @@ TEST(Distribution, TheSolveOfOneProcessIsKeptAndEveryNodeBelongsToOneSlab) {
   const dp::Solution one = dp::testing::ExpectDistributedBitwise(Line(), o, {2, 3, 4, 7});
   ASSERT_TRUE(one.ok()) << one.message;
   EXPECT_NEAR(one.cost, 6 * 0.05 * 0.05 + 6 * 0.25, 1e-12);
+}
+
+TEST(Distribution, TheForwardRunGathersTheRowsOfManyStagesInBatches) {
+  // 150 stages: the rows of at most 64 stages are gathered at once, so the forward run crosses
+  // batches, the last one short, for the policy and for the cost-to-go and level set.
+  for (auto forward : {dp::ForwardMode::kReoptimize, dp::ForwardMode::kInterpolatePolicy}) {
+    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+      dp::Options o;
+      o.forward = forward;
+      o.boundary = boundary;
+      SCOPED_TRACE(std::string(dp::ToString(forward)) + " " + dp::ToString(boundary));
+      const dp::Problem p = Line(-1, 0.5, 150);
+      EXPECT_TRUE(dp::testing::ExpectDistributedBitwise(p, o, {2, 3}).ok());
+      const dp::testing::DistributedRun run = dp::testing::SolveOverProcesses(p, o, 2);
+      // One gather per batch of 64 stages (3 of the 150 or 151 rows of a table), not per stage.
+      const auto& d = static_cast<const dp::testing::SharedMemoryDistribution&>(
+          *run.solutions[0].options.distribution);
+      const int64_t tables = (boundary == dp::Boundary::kLevelSet ? 2 : 1);
+      const int64_t forward_gathers =
+          forward == dp::ForwardMode::kReoptimize ? 3 * tables : 3;  // rows of J (and V), or policy
+      EXPECT_EQ(d.collectives, 152 /* sums: every stage's, the pairs, the memory check */ +
+                                   150 * tables + forward_gathers);
+    }
+  }
 }
 
 TEST(Distribution, AProcessHoldsItsSlabAndCountsWhatItReceives) {
