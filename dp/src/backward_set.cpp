@@ -364,10 +364,11 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
       }
     }
     if (distribution != nullptr) {
-      // The stage's verdicts are those of all processes, and so are its tables; every process
-      // stops where any has failed, so that none waits for the others for ever.
-      int64_t counts[3] = {feasible_points, input_points, error ? 1 : 0};
-      distribution->Sum(counts, 3);
+      // The stage's verdicts are those of all processes, and so are its tables (one collective);
+      // every process stops where any has failed, so that none waits for the others for ever.
+      int64_t counts[StageTables::kExchangeCounters] = {feasible_points, input_points,
+                                                        error ? 1 : 0};
+      tables.Exchange(k, counts);
       feasible_points = counts[0];
       input_points = counts[1];
       if (counts[2] > 0 && !error) {
@@ -375,7 +376,6 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
             "process " + std::to_string(distribution->rank()) + " stopped at stage " +
             std::to_string(k) + ", where another process's evaluation failed"));
       }
-      if (!error) tables.Exchange(k);
     }
     if (error) break;
     if (feasible_points == 0 && unreachable_stage < 0) unreachable_stage = k;

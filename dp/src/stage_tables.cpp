@@ -101,16 +101,48 @@ double* StageTables::level(int k) {
   return level_buffers_[k & 1].data();
 }
 
-void StageTables::Exchange(int k) {
+void StageTables::Exchange(int k, int64_t* counters) {
   if (distribution_ == nullptr) return;
   const auto t0 = std::chrono::steady_clock::now();
-  const int64_t received = (nodes_ - (end_ - first_)) * 8;
-  distribution_->AllGather(table(k), slabs_);
-  result_.exchange_bytes += received;
-  if (level_set_) {
-    distribution_->AllGather(level(k), slabs_);
-    result_.exchange_bytes += received;
+  const int sets = level_set_ ? 2 : 1;
+  const int ranks = distribution_->size();
+  if (exchange_offsets_.empty()) {
+    exchange_offsets_.resize(static_cast<std::size_t>(ranks) + 1);
+    for (int r = 0; r <= ranks; ++r) {
+      exchange_offsets_[static_cast<std::size_t>(r)] =
+          sets * slabs_[static_cast<std::size_t>(r)] + kExchangeCounters * r;
+    }
+    exchange_.resize(static_cast<std::size_t>(exchange_offsets_.back()));
   }
+  // A process's block: its slab of J_k, of V_k, and its counters (exact as doubles below 2^53).
+  auto pack = [&](int r, bool in) {
+    const int64_t first = slabs_[static_cast<std::size_t>(r)];
+    const int64_t size = slabs_[static_cast<std::size_t>(r) + 1] - first;
+    double* block = exchange_.data() + exchange_offsets_[static_cast<std::size_t>(r)];
+    double* tables[2] = {table(k), level(k)};
+    for (int t = 0; t < sets; ++t) {
+      double* slab = tables[t] + first;
+      if (in) {
+        std::copy_n(slab, size, block + t * size);
+      } else {
+        std::copy_n(block + t * size, size, slab);
+      }
+    }
+    return block + sets * size;
+  };
+  const int rank = distribution_->rank();
+  double* own = pack(rank, true);
+  for (int c = 0; c < kExchangeCounters; ++c) own[c] = static_cast<double>(counters[c]);
+  distribution_->AllGather(exchange_.data(), exchange_offsets_);
+  std::fill_n(counters, kExchangeCounters, int64_t{0});
+  for (int r = 0; r < ranks; ++r) {
+    const double* theirs = r == rank ? own : pack(r, false);
+    for (int c = 0; c < kExchangeCounters; ++c) counters[c] += static_cast<int64_t>(theirs[c]);
+  }
+  result_.exchange_bytes +=
+      (exchange_offsets_.back() - (exchange_offsets_[static_cast<std::size_t>(rank) + 1] -
+                                   exchange_offsets_[static_cast<std::size_t>(rank)])) *
+      8;
   result_.exchange_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!store_) return;

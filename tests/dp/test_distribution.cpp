@@ -83,10 +83,10 @@ TEST(Distribution, TheForwardRunGathersTheRowsOfManyStagesInBatches) {
       const auto& d = static_cast<const dp::testing::SharedMemoryDistribution&>(
           *run.solutions[0].options.distribution);
       const int64_t tables = (boundary == dp::Boundary::kLevelSet ? 2 : 1);
-      const int64_t forward_gathers =
-          forward == dp::ForwardMode::kReoptimize ? 3 * tables : 3;  // rows of J (and V), or policy
-      EXPECT_EQ(d.collectives, 152 /* sums: every stage's, the pairs, the memory check */ +
-                                   150 * tables + forward_gathers);
+      // Rows of J (and V), or of the policy.
+      const int64_t forward_gathers = forward == dp::ForwardMode::kReoptimize ? 3 * tables : 3;
+      // Backward: one a stage (its tables and counters); the pairs and the memory check.
+      EXPECT_EQ(d.collectives, 150 + 2 + forward_gathers);
     }
   }
 }
@@ -106,9 +106,9 @@ TEST(Distribution, AProcessHoldsItsSlabAndCountsWhatItReceives) {
     EXPECT_EQ(s.node_slabs, slabs);
     EXPECT_EQ(s.statistics.num_processes, 3);
     const int64_t others = nodes - (slabs[r + 1] - slabs[r]);
-    // J_k of stages N-1 .. 0 (8 bytes), and the forward run's policy row of every stage (3
-    // inputs: 1 byte per node).
-    EXPECT_EQ(s.statistics.exchange_bytes, stages * others * 8 + stages * others * 1);
+    // J_k of stages N-1 .. 0 (8 bytes) with the 3 counters of the 2 other processes, and the
+    // forward run's policy row of every stage (3 inputs: 1 byte per node).
+    EXPECT_EQ(s.statistics.exchange_bytes, stages * (others * 8 + 2 * 3 * 8) + stages * others * 1);
     // The policy of its slab only (1 byte per node and stage); the same J tables as one process.
     EXPECT_EQ(one.statistics.table_bytes - s.statistics.table_bytes, stages * others);
   }

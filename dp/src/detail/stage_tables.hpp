@@ -37,8 +37,11 @@ class StageTables {
   int64_t end_point() const { return end_; }
   const std::vector<int64_t>& slabs() const { return slabs_; }
   // Distributed: fills the other processes' slabs of J_k (and V_k) once this one's are committed,
-  // and keeps this slab of them where every stage is stored. Does nothing for one process.
-  void Exchange(int k);
+  // and keeps this slab of them where every stage is stored; `counters` (kExchangeCounters of
+  // them) travel with the tables, in one collective a stage, and come back summed over the
+  // processes. Does nothing for one process.
+  static constexpr int kExchangeCounters = 3;
+  void Exchange(int k, int64_t* counters);
 
   // The rules of stage k on the minimum r found at a point (state x): outside the per-stage
   // bounds or the boundary lines a point is infeasible; for the level set the bounds enter V.
@@ -75,6 +78,9 @@ class StageTables {
   int64_t first_, end_;
   // J_k and V_k in the two rolling buffers (every stage's are kept elsewhere, or not at all).
   bool rolling_;
+  // Distributed: every process's slabs of J_k (and V_k) and its counters, process after process.
+  std::vector<double> exchange_;
+  std::vector<int64_t> exchange_offsets_;
   std::vector<double> buffers_[2];
   std::vector<double> level_buffers_[2];
   BackwardResult result_;
