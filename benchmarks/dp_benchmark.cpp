@@ -377,10 +377,57 @@ void ScalingTable(bool quick) {
 
 }  // namespace
 
+// One rank of a distributed solve of R ranks, alone: its collectives do nothing, so it computes
+// its slab of every stage (1/R of the nodes) and whatever every rank does whole (the stage's
+// preparation), with no exchange and no wait. Its tables are wrong outside its slab, so the
+// figure is a time, not a solution: the compute part of the scaling model (RESULTS.md, "Scale:
+// one problem over ranks") for more ranks than this machine has cores.
+class AloneRank final : public dp::Distribution {
+ public:
+  explicit AloneRank(int ranks) : ranks_(ranks) {}
+  int rank() const override { return 0; }
+  int size() const override { return ranks_; }
+  void AllGather(double*, std::span<const int64_t>) override {}
+  void AllGather(uint8_t*, int, std::span<const int64_t>) override {}
+  void Sum(int64_t*, int) override {}
+
+ private:
+  int ranks_;
+};
+
+void RanksTable(bool quick) {
+  const int nx = quick ? 101 : 201;
+  pr::ParallelHevParams params;
+  params.engine_state = params.gear_state = true;
+  params.gearbox.choice = "dp";
+  const dp::Problem p = ParallelHev(nx, 21, params);
+  std::printf(
+      "\n### One rank's compute alone: 3 states (%lld nodes x %lld inputs), level set, 1 thread\n\n"
+      "| ranks R | rank 0 backward s | floor T1/R s | ratio | serial share f | table + workspace "
+      "MiB |\n|---|---|---|---|---|---|\n",
+      static_cast<long long>(p.grid.num_nodes()),
+      static_cast<long long>(p.inputs.num_combinations()));
+  double t1 = 0.0;
+  for (int ranks : {1, 2, 4, 8, 16, 32, 64}) {
+    dp::Options o = Plain(1);
+    o.forward = dp::ForwardMode::kInterpolatePolicy;
+    o.boundary = dp::Boundary::kLevelSet;
+    if (ranks > 1) o.distribution = std::make_shared<AloneRank>(ranks);
+    const Run r = Best([&] { return dp::Solve(p, o); });
+    if (ranks == 1) t1 = r.backward;
+    // T_R = T1 ((1 - f) / R + f)
+    const double f = ranks > 1 ? (r.backward / t1 - 1.0 / ranks) / (1.0 - 1.0 / ranks) : 0.0;
+    std::printf("| %d | %.4f | %.4f | %.2f | %.3f | %s |\n", ranks, r.backward, t1 / ranks,
+                r.backward / (t1 / ranks), f, Mib(r.table_bytes + r.workspace_bytes).c_str());
+    std::fflush(stdout);
+  }
+}
+
 int main(int argc, char** argv) {
   dpem::startup::PreferShortOpenMpSpinning(argv);
   bool quick = false;
-  std::string only;  // one table: grids, variants, floor, soc-tables, states, generic or scaling
+  // One table: grids, variants, floor, soc-tables, states, generic, scaling or ranks.
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -391,7 +438,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: dp_benchmark [--quick] [--repeat R] "
-                   "[--only grids|variants|floor|soc-tables|states|generic|scaling]\n");
+                   "[--only grids|variants|floor|soc-tables|states|generic|scaling|ranks]\n");
       return 2;
     }
   }
@@ -414,5 +461,6 @@ int main(int argc, char** argv) {
   if (want("generic"))
     GenericTable(quick ? std::vector<int>{51} : std::vector<int>{51, 101}, quick ? 50 : 200);
   if (want("scaling")) ScalingTable(quick);
+  if (want("ranks")) RanksTable(quick);
   return 0;
 }
