@@ -216,7 +216,8 @@ int main(int argc, char** argv) {
 
   RunFlags run_flags;
   CLI::App* run = app.add_subcommand(
-      "run", "run what a run file describes (solve or compare), reproducing a result's run.toml");
+      "run",
+      "run what a run file describes (solve, compare or sdp), reproducing a result's run.toml");
   AddRunFlags(run, run_flags);
 
   SweepFlags sweep_flags;

@@ -52,6 +52,42 @@ void DeclareSolver(problems::ParameterSet& s, SolverValues& v) {
             "Last stages solved at the exact final box before the grid takes over");
 }
 
+// The [sdp] table; its grids are [grid]'s and its cycle the problem's `cycle`.
+void DeclareSdp(problems::ParameterSet& s, SdpRequest& r, bool* evaluate) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  s.Section("sdp", "The stochastic DP (dpem sdp): its training, its solver and its controller.");
+  s.Text("sdp.train_cycles", &r.train_cycles,
+         "The cycles the driver model is estimated from, comma-separated (names, data: paths, "
+         "CSV or MAT files)");
+  s.Flag("sdp.evaluate", evaluate, "Run the policy on `cycle` and summarize the run");
+  s.Choice("sdp.method", &r.method, kSdpMethods, "Policy iteration or value iteration");
+  s.Choice("sdp.criterion", &r.criterion, kSdpCriteria,
+           "Discounted (a trip of random length) or average cost");
+  s.Number("sdp.discount", &r.discount, 1e-6, 1.0 - 1e-12, "-",
+           "Probability that the trip goes on for another step");
+  s.Choice("sdp.linear_solver", &r.linear_solver, kSdpLinearSolvers, "Policy evaluation");
+  s.Choice("sdp.backend", &r.backend, kSdpBackends,
+           "Value iteration on hand-written loops or GraphBLAS");
+  s.Number("sdp.tolerance", &r.tolerance, 1e-15, 1.0, "kg",
+           "Value iteration's bound on the error of the values");
+  s.Number("sdp.soc_value", &r.soc_value, -1.0, kInf, "kg",
+           "Fuel worth of a unit of SOC at the end of a trip (-1: the problem's SOC correction)");
+  s.Flag("sdp.soc_value_from_dp", &r.soc_value_from_dp,
+         "Value charge at DP's marginal value on the training cycles instead of the SOC "
+         "correction");
+  s.Number("sdp.soc_quadratic", &r.soc_quadratic, 0.0, kInf, "kg",
+           "Pull towards the initial SOC at the end of a trip, per unit SOC squared");
+  s.Choice("sdp.feature", &r.feature, kSdpFeatures,
+           "Driver state: speed and acceleration, or speed and wheel power");
+  s.Number("sdp.speed_step", &r.speed_step, 1e-300, kInf, "m/s", "Width of the speed bins");
+  s.Number("sdp.acceleration_step", &r.acceleration_step, 1e-300, kInf, "m/s^2",
+           "Width of the acceleration bins");
+  s.Number("sdp.power_step", &r.power_step, 1e-300, kInf, "W", "Width of the wheel-power bins");
+  s.Choice("sdp.mode", &r.mode, kSdpModes,
+           "Controller: one-step lookahead on the values, or the table");
+  s.Integer("sdp.threads", &r.threads, 0, 1024, "Threads (0: all cores)");
+}
+
 }  // namespace
 
 SolverValues SolverValues::From(const dp::Options& o) {
@@ -93,7 +129,8 @@ problems::ParameterSet RunParameters(RunValues& v, problems::PowertrainProblem& 
                                      controllers::ControllerSettings* settings) {
   problems::ParameterSet s = problem.Config();
   s.Section("run", "What to run: `dpem run FILE` runs it (flags given there override).");
-  s.Choice("run.command", &v.command, {"solve", "compare"}, "solve, or compare the controllers");
+  s.Choice("run.command", &v.command, {"solve", "compare", "sdp"},
+           "solve, compare the controllers, or train the stochastic DP");
   s.Choice("run.problem", &v.problem, problems::ProblemNames(),
            "The problem whose tables this file holds");
   s.Text("run.controllers", &v.controllers,
@@ -106,7 +143,11 @@ problems::ParameterSet RunParameters(RunValues& v, problems::PowertrainProblem& 
   s.Integer("grid.state_points", &v.state_points, 0, 10000000, "Points of the main state");
   s.Integer("grid.input_points", &v.input_points, 0, 10000000,
             "Points of the main continuous input");
-  DeclareSolver(s, v.solver);
+  if (v.command == "sdp") {
+    DeclareSdp(s, v.sdp, &v.sdp_evaluate);
+  } else {
+    DeclareSolver(s, v.solver);
+  }
   if (settings != nullptr) settings->Declare(s);
   return s;
 }
@@ -114,12 +155,14 @@ problems::ParameterSet RunParameters(RunValues& v, problems::PowertrainProblem& 
 namespace {
 
 // The problem's run file read by `load` (a file or a text) into its parameters.
-RunFile LoadRun(const std::string& problem, const std::string& source,
+// `command` decides which tables the file may hold ([sdp] or [solver]).
+RunFile LoadRun(const std::string& problem, const std::string& command, const std::string& source,
                 const controllers::ControllerRegistry& registry,
                 const std::function<void(problems::ParameterSet&)>& load) {
   RunFile r;
   try {
     r.values.problem = problem;
+    if (!command.empty()) r.values.command = command;
     if (r.values.problem.empty()) {
       throw problems::ConfigError(source + ": no [run] problem: the run file names its problem");
     }
@@ -137,22 +180,29 @@ RunFile LoadRun(const std::string& problem, const std::string& source,
   return r;
 }
 
+std::string AbsoluteIfFile(const std::string& spec) {
+  std::error_code ec;
+  return std::filesystem::exists(spec, ec) ? std::filesystem::absolute(spec, ec).string() : spec;
+}
+
 }  // namespace
 
 RunFile LoadRunFile(const std::string& file, const controllers::ControllerRegistry& registry) {
-  std::string problem;
+  std::string problem, command;
   try {
     problem = problems::ParameterSet::PeekText(file, "run.problem");
+    command = problems::ParameterSet::PeekText(file, "run.command");
   } catch (const problems::ConfigError& e) {
     throw RunError(e.what());
   }
-  return LoadRun(problem, file, registry, [&](problems::ParameterSet& s) { s.LoadFile(file); });
+  return LoadRun(problem, command, file, registry,
+                 [&](problems::ParameterSet& s) { s.LoadFile(file); });
 }
 
 RunFile LoadRunText(const std::string& text, const std::string& problem, const std::string& source,
                     const std::filesystem::path& base_dir,
                     const controllers::ControllerRegistry& registry) {
-  return LoadRun(problem, source, registry,
+  return LoadRun(problem, "", source, registry,
                  [&](problems::ParameterSet& s) { s.LoadString(text, source, base_dir); });
 }
 
@@ -161,10 +211,15 @@ std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& probl
                             controllers::ControllerSettings* settings) {
   values.problem = problem.name();
   values.solver = SolverValues::From(options);
-  // The cycle used, by name or as an absolute path (the file may be read from elsewhere).
-  std::string spec = cycle;
-  std::error_code ec;
-  if (std::filesystem::exists(spec, ec)) spec = std::filesystem::absolute(spec, ec).string();
+  // The cycles used, by name or as absolute paths (the file may be read from elsewhere).
+  std::string spec = AbsoluteIfFile(cycle);
+  if (values.command == "sdp") {
+    std::string training;
+    for (const std::string& name : controllers::SplitNames(values.sdp.train_cycles)) {
+      training += (training.empty() ? "" : ",") + AbsoluteIfFile(name);
+    }
+    values.sdp.train_cycles = training;
+  }
   problems::ParameterSet cycle_key;
   cycle_key.CycleName("cycle", &spec, "");
   problem.Config().LoadString(cycle_key.ToToml(), "the resolved run");

@@ -40,7 +40,7 @@ std::string Read(const fs::path& file) {
 nlohmann::json Steady(nlohmann::json j) {
   if (j.is_object()) {
     for (const char* key : {"solve_time_s", "backward_time_s", "forward_time_s", "setup_time_s",
-                            "run_time_s", "note", "build_time_s"}) {
+                            "run_time_s", "note", "build_time_s", "seconds", "linear_seconds"}) {
       j.erase(key);
     }
     for (auto& [key, value] : j.items()) value = Steady(value);
@@ -50,9 +50,9 @@ nlohmann::json Steady(nlohmann::json j) {
   return j;
 }
 
-nlohmann::json Summary(const fs::path& folder) {
-  return Steady(nlohmann::json::parse(Read(folder / "summary.json")));
-}
+nlohmann::json Json(const fs::path& file) { return Steady(nlohmann::json::parse(Read(file))); }
+
+nlohmann::json Summary(const fs::path& folder) { return Json(folder / "summary.json"); }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
@@ -132,6 +132,82 @@ TEST_F(RunFile, FlagsOverrideTheFileAndTheFileOverridesTheDefaults) {
   EXPECT_EQ(j["options"]["state_grid"][0], 31);
   EXPECT_EQ(j["cycle"], "jp1015");
 }
+
+#ifdef DPEM_HAVE_SDP
+
+// Every file of an sdp folder but its manifest, which names the command that wrote it.
+void ExpectTheSameSdpFolder(const fs::path& a, const fs::path& b) {
+  for (const char* file :
+       {"policy.csv", "driver_states.csv", "transitions.csv", "trajectory.csv", "run.toml"}) {
+    EXPECT_EQ(Read(a / file), Read(b / file)) << file;
+  }
+  EXPECT_EQ(Json(a / "statistics.json"), Json(b / "statistics.json"));
+  EXPECT_EQ(Summary(a), Summary(b));
+}
+
+TEST_F(RunFile, AnSdpsRunTomlReproducesItBitForBit) {
+  // A configured problem and settings away from their defaults, so that the file must carry them.
+  const fs::path config = Write("c.toml", "[battery]\ncapacity_ah = 6.3\n");
+  const fs::path a = dir_ / "a", b = dir_ / "b";
+  const CliRun sdp = Dpem(
+      "sdp parallel --train-cycles ece15,eudc --cycle jp1015 --state-points 21 --input-points 11 "
+      "--soc-quadratic 0.25 --speed-step 1.5 --mode table -q --config " +
+      config.string() + " --out " + a.string());
+  ASSERT_EQ(sdp.exit_code, 0) << sdp.out;
+  const std::string toml = Read(a / "run.toml");
+  for (const char* line :
+       {"command = \"sdp\"", "capacity_ah = 6.3", "cycle = \"jp1015\"", "[sdp]",
+        "train_cycles = \"ece15,eudc\"", "evaluate = true", "soc_quadratic = 0.25",
+        "speed_step = 1.5", "mode = \"table\"", "state_points = 21", "input_points = 11"}) {
+    EXPECT_NE(toml.find(line), std::string::npos) << line << "\n" << toml;
+  }
+  // An SDP has no DP solver options to record.
+  EXPECT_EQ(toml.find("[solver]"), std::string::npos);
+  const CliRun r = Dpem("run " + (a / "run.toml").string() + " -q --out " + b.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  ExpectTheSameSdpFolder(a, b);
+  EXPECT_EQ(Summary(b)["options"]["mode"], "table");
+  EXPECT_EQ(Json(b / "statistics.json")["settings"]["soc_quadratic_kg"], 0.25);
+}
+
+TEST_F(RunFile, FlagsOverAnSdpsFileAndTheFileOverTheDefaults) {
+  const fs::path a = dir_ / "a";
+  ASSERT_EQ(Dpem("sdp parallel --train-cycles ece15 --state-points 21 --input-points 11 -q --out " +
+                 a.string())
+                .exit_code,
+            0);
+  // Without --cycle the policy ran on no cycle, and the file says so.
+  EXPECT_NE(Read(a / "run.toml").find("evaluate = false"), std::string::npos);
+  EXPECT_FALSE(fs::exists(a / "summary.json"));
+  // The file's [sdp] over the defaults (policy iteration) ...
+  const fs::path file =
+      Write("edited.toml", Replace(Read(a / "run.toml"), "method = \"pi\"", "method = \"vi\""));
+  const fs::path b = dir_ / "b", c = dir_ / "c";
+  ASSERT_EQ(Dpem("run " + file.string() + " -q --out " + b.string()).exit_code, 0);
+  EXPECT_EQ(Json(b / "statistics.json")["method"], "value iteration");
+  EXPECT_FALSE(fs::exists(b / "summary.json"));
+  // ... and the flags over the file: a cycle to run the policy on, the grid, the threads.
+  const CliRun r = Dpem("run " + file.string() +
+                        " --cycle jp1015 --state-points 15 --threads 2 -q --out " + c.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json statistics = Json(c / "statistics.json");
+  EXPECT_EQ(statistics["soc_points"], 15);
+  EXPECT_EQ(statistics["method"], "value iteration");
+  EXPECT_EQ(Summary(c)["cycle"], "jp1015");
+  const std::string toml = Read(c / "run.toml");
+  EXPECT_NE(toml.find("threads = 2"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("evaluate = true"), std::string::npos) << toml;
+  // The resolved file of the overridden run reproduces that run.
+  const fs::path d = dir_ / "d";
+  ASSERT_EQ(Dpem("run " + (c / "run.toml").string() + " -q --out " + d.string()).exit_code, 0);
+  ExpectTheSameSdpFolder(c, d);
+  // A DP solver option has nothing to act on.
+  const CliRun bad = Dpem("run " + file.string() + " --boundary levelset -q");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--boundary"), std::string::npos) << bad.out;
+}
+
+#endif  // DPEM_HAVE_SDP
 
 TEST_F(RunFile, InfoPrintsARunFileThatRuns) {
   const CliRun info = Dpem("info series --run-file");

@@ -1,9 +1,11 @@
 // The run file: one TOML that describes a whole run and reproduces it. Its tables are the
 // problem's own ([vehicle], [battery], ... and the top-level `cycle`), [run] (the command, the
 // problem, the controllers of a comparison and how it values SOC), [grid] (the grid sizes),
-// [solver] (every dp::Options field that changes a result, with its range), and for a comparison
-// the controllers' tables ([ecms], [rule], ...). `dpem run FILE` runs it; every result folder
-// holds the fully resolved `run.toml` of its run, which `dpem run` reproduces bit for bit.
+// [solver] (every dp::Options field that changes a result, with its range), for a comparison
+// the controllers' tables ([ecms], [rule], ...), and for a stochastic DP [sdp] instead of [solver]
+// (its grids in [grid], the cycle its policy runs on the problem's `cycle`). `dpem run FILE` runs
+// it; every result folder holds the fully resolved `run.toml` of its run, which `dpem run`
+// reproduces bit for bit.
 #pragma once
 
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "dpem/problems/parameter_set.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
 #include "dpem/study/assemble.hpp"
+#include "dpem/study/sdp_request.hpp"
 
 namespace dpem::study {
 
@@ -32,13 +35,16 @@ struct SolverValues {
 
 // [run] and [grid].
 struct RunValues {
-  std::string command = "solve";  // "solve" or "compare"
+  std::string command = "solve";  // "solve", "compare" or "sdp"
   std::string problem;
   std::string controllers;                 // compare: comma-separated; "" = all that apply
   std::string soc_correction = "dp";       // compare: "dp" or "fixed"
   std::string train_cycles;                // compare: the stochastic DP's; "" = the compared cycle
   int state_points = 0, input_points = 0;  // 0 = the problem's default
   SolverValues solver;
+  // sdp: [sdp], but its grids and cycle, which [grid] and `cycle` hold.
+  SdpRequest sdp;
+  bool sdp_evaluate = false;  // sdp: run the policy on `cycle`
 };
 
 // The whole file's parameters bound to the values, the problem and (for compare) the settings.
