@@ -25,7 +25,7 @@ std::unique_ptr<problems::PowertrainProblem> LoadProblem(const SolveFlags& flags
     std::unique_ptr<problems::PowertrainProblem> p = problems::MakeProblem(flags.problem);
     if (!flags.config.empty()) p->LoadConfig(flags.config);
     return p;
-  } catch (const problems::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     throw UsageError(e.what());
   } catch (const models::DataError& e) {
     throw UsageError(e.what());

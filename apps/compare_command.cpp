@@ -38,7 +38,7 @@ ctl::ControllerSettings LoadControllerSettings(const ctl::ControllerRegistry& re
   if (file.empty()) return settings;
   try {
     settings.LoadFile(file);
-  } catch (const problems::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     throw UsageError(e.what());
   }
   const std::string bad = settings.Validate();

@@ -7,7 +7,7 @@ namespace dpem::controllers {
 
 namespace {
 
-void DeclareAdaptiveEcms(problems::ParameterSet& s, const std::string& t, AdaptiveEcmsOptions& o) {
+void DeclareAdaptiveEcms(base::ParameterSet& s, const std::string& t, AdaptiveEcmsOptions& o) {
   s.Section(t, "Adaptive ECMS: s = s0 + Kp (SOC* - SOC) + Ki integral (SOC* - SOC) dt.");
   s.Number(t + ".initial_equivalence_factor", &o.initial_equivalence_factor, 1e-3, 100.0, "-",
            "s0, the factor at zero SOC error");

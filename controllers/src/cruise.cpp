@@ -21,7 +21,7 @@ int StateIndex(const dp::Problem& problem, const char* name) {
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
-void DeclareCruise(problems::ParameterSet& s, const std::string& t, CruiseOptions& o) {
+void DeclareCruise(base::ParameterSet& s, const std::string& t, CruiseOptions& o) {
   s.Section(t, "Cruising at one speed over a route, launch and stop at a constant acceleration.");
   s.Number(t + ".acceleration", &o.acceleration, 1e-3, 20.0, "m/s^2",
            "Acceleration of the launch and deceleration of the stop");

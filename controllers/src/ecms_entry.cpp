@@ -8,7 +8,7 @@ namespace dpem::controllers {
 
 namespace {
 
-void DeclareEcms(problems::ParameterSet& s, const std::string& t, EcmsOptions& o) {
+void DeclareEcms(base::ParameterSet& s, const std::string& t, EcmsOptions& o) {
   s.Section(t, "ECMS (book 7.3): minimize g + s h P / H_l over the DP's input grid.");
   s.Flag(t + ".shoot", &o.shoot,
          "Shoot s so that the final SOC meets the target (not causal); false uses "

@@ -15,7 +15,7 @@ namespace {
 
 constexpr const char* kDcdcPower = "dcdc_power";
 
-void DeclareFilter(problems::ParameterSet& s, const std::string& t, FilterOptions& o) {
+void DeclareFilter(base::ParameterSet& s, const std::string& t, FilterOptions& o) {
   s.Section(t,
             "Frequency split: the battery takes the low-pass-filtered demand, the store the rest.");
   s.Number(t + ".time_constant", &o.time_constant, 1e-3, 1e5, "s",

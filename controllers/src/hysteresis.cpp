@@ -11,7 +11,7 @@ namespace dpem::controllers {
 
 namespace {
 
-void DeclareHysteresis(problems::ParameterSet& s, const std::string& t, HysteresisOptions& o) {
+void DeclareHysteresis(base::ParameterSet& s, const std::string& t, HysteresisOptions& o) {
   s.Section(t, "Engine on/off by the energy store with hysteresis (the flywheel hybrid).");
   s.Number(t + ".on_below", &o.on_below, -1.0, 2.0, "-",
            "On below this share of the store's final box (0 its lower end, 1 its upper end)");

@@ -10,7 +10,7 @@ namespace dpem::controllers {
 
 namespace {
 
-void DeclareParallelRule(problems::ParameterSet& s, const std::string& t, ParallelRuleOptions& o) {
+void DeclareParallelRule(base::ParameterSet& s, const std::string& t, ParallelRuleOptions& o) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   s.Section(t, "Parallel HEV rules: electric launch, load-point shifting by SOC, regeneration.");
   s.Number(t + ".launch_speed", &o.launch_speed, 0.0, 100.0, "m/s",

@@ -8,7 +8,7 @@ namespace dpem::controllers {
 
 namespace {
 
-void DeclarePmp(problems::ParameterSet& s, const std::string& t, PmpOptions& o) {
+void DeclarePmp(base::ParameterSet& s, const std::string& t, PmpOptions& o) {
   s.Section(t, "PMP: minimize g + lambda dSOC, the co-state carried by its dynamics.");
   s.Flag(t + ".shoot", &o.shoot, "Shoot the initial co-state (not causal)");
   s.Number(t + ".initial_equivalence_factor", &o.initial_equivalence_factor, 1e-3, 100.0, "-",

@@ -11,7 +11,7 @@ namespace {
 
 using detail::Format;
 
-void DeclareThermostat(problems::ParameterSet& s, const std::string& t, ThermostatOptions& o) {
+void DeclareThermostat(base::ParameterSet& s, const std::string& t, ThermostatOptions& o) {
   s.Section(t, "Series HEV thermostat: genset on/off by SOC with hysteresis.");
   s.Number(t + ".soc_on_offset", &o.soc_on_offset, -1.0, 1.0, "-", "On below target + this");
   s.Number(t + ".soc_off_offset", &o.soc_off_offset, -1.0, 1.0, "-", "Off above target + this");
@@ -19,7 +19,7 @@ void DeclareThermostat(problems::ParameterSet& s, const std::string& t, Thermost
            "Engine power while on (0: the genset's most efficient point)");
 }
 
-void DeclareFollower(problems::ParameterSet& s, const std::string& t, PowerFollowerOptions& o) {
+void DeclareFollower(base::ParameterSet& s, const std::string& t, PowerFollowerOptions& o) {
   s.Section(t, "Series HEV power follower: the genset follows the demand, shifted by SOC.");
   s.Number(t + ".shift_power", &o.shift_power, 0.0, 1e7, "W",
            "Battery power aimed at at the edge of the SOC band");

@@ -29,13 +29,13 @@ const ParameterSection* ControllerSettings::Find(const std::string& table) const
   return nullptr;
 }
 
-problems::ParameterSet ControllerSettings::Parameters() {
-  problems::ParameterSet set;
+base::ParameterSet ControllerSettings::Parameters() {
+  base::ParameterSet set;
   Declare(set);
   return set;
 }
 
-void ControllerSettings::Declare(problems::ParameterSet& set) {
+void ControllerSettings::Declare(base::ParameterSet& set) {
   for (const auto& s : sections_) s->Declare(set);
 }
 

@@ -6,7 +6,7 @@ namespace dpem::controllers::detail {
 
 namespace {
 
-void DeclareShooting(problems::ParameterSet& s, const std::string& t, ShootingOptions& o) {
+void DeclareShooting(base::ParameterSet& s, const std::string& t, ShootingOptions& o) {
   s.Section(t, "Shooting of ECMS's s and PMP's s0 by bisection on the final SOC.");
   s.Number(t + ".lower", &o.lower, 1e-6, 1e3, "-", "Lower end of the initial bracket");
   s.Number(t + ".upper", &o.upper, 1e-6, 1e3, "-", "Upper end of the initial bracket");

@@ -4,7 +4,7 @@
 
 namespace dpem::problems {
 
-void AirTankConfig::Declare(ParameterSet& s, const std::string& t) {
+void AirTankConfig::Declare(base::ParameterSet& s, const std::string& t) {
   models::AirTankParams& p = params;
   auto key = [&](const char* name) { return t + "." + name; };
   s.Section(
@@ -35,22 +35,22 @@ void AirTankConfig::Check() const {
     return s.str();
   };
   if (!(p.min_pressure > p.ambient_pressure)) {
-    throw ConfigError("tank.min_pressure must exceed tank.ambient_pressure (" +
-                      text(p.ambient_pressure) + " Pa)");
+    throw base::ConfigError("tank.min_pressure must exceed tank.ambient_pressure (" +
+                            text(p.ambient_pressure) + " Pa)");
   }
   if (!(p.max_pressure > p.min_pressure)) {
-    throw ConfigError("tank.max_pressure must exceed tank.min_pressure");
+    throw base::ConfigError("tank.max_pressure must exceed tank.min_pressure");
   }
   if (initial_pressure < p.min_pressure || initial_pressure > p.max_pressure) {
-    throw ConfigError(
+    throw base::ConfigError(
         "tank.initial_pressure must lie in [tank.min_pressure, tank.max_pressure] = [" +
         text(p.min_pressure) + ", " + text(p.max_pressure) + "] Pa");
   }
   if (final_min_pressure > final_max_pressure) {
-    throw ConfigError("tank.final_min_pressure must not exceed tank.final_max_pressure");
+    throw base::ConfigError("tank.final_min_pressure must not exceed tank.final_max_pressure");
   }
   if (final_max_pressure < p.min_pressure || final_min_pressure > p.max_pressure) {
-    throw ConfigError(
+    throw base::ConfigError(
         "the final box [tank.final_min_pressure, tank.final_max_pressure] must "
         "overlap [tank.min_pressure, tank.max_pressure]");
   }

@@ -16,7 +16,7 @@ std::string Key(const std::string& table, const char* name) { return table + "."
 
 }  // namespace
 
-void VehicleConfig::Declare(ParameterSet& s, const std::string& t) {
+void VehicleConfig::Declare(base::ParameterSet& s, const std::string& t) {
   s.Section(t, "The vehicle body and its road load (Guzzella & Sciarretta ch. 2).");
   s.Number(Key(t, "mass"), &params.mass, 1.0, 1e6, "kg", "Vehicle test mass");
   s.Number(Key(t, "wheel_inertia"), &params.wheel_inertia, 0.0, 1e4, "kg m^2",
@@ -33,7 +33,7 @@ void VehicleConfig::Declare(ParameterSet& s, const std::string& t) {
   s.Check(t, [this] { params.Validate(); });
 }
 
-void GearboxConfig::Declare(ParameterSet& s, const std::string& t) {
+void GearboxConfig::Declare(base::ParameterSet& s, const std::string& t) {
   s.Section(t, "Fixed-ratio gearbox: w_in = gamma w_out; T_in = T_out / (gamma eta) driving.");
   s.NumberList(Key(t, "ratios"), &params.ratios, 0.01, 100.0, 1, 20, "-",
                "Ratios of gears 1..n, decreasing (overall ratios when final_drive = 1)");
@@ -48,7 +48,7 @@ void GearboxConfig::Declare(ParameterSet& s, const std::string& t) {
   s.Check(t, [this] { params.Validate(); });
 }
 
-void EngineConfig::Declare(ParameterSet& s, const std::string& t) {
+void EngineConfig::Declare(base::ParameterSet& s, const std::string& t) {
   s.Section(t,
             "Combustion engine: a Willans line p_me = e p_mf - p_me0 (book ch. 3) or a "
             "measured fuel map.");
@@ -88,7 +88,7 @@ std::shared_ptr<const models::Engine> EngineConfig::Make() const {
   return std::make_shared<models::WillansEngine>(p);
 }
 
-void MachineConfig::Declare(ParameterSet& s, const std::string& t, const std::string& what) {
+void MachineConfig::Declare(base::ParameterSet& s, const std::string& t, const std::string& what) {
   table_ = t;
   s.Section(t, what +
                    ": constant efficiency, an efficiency map or a loss polynomial, limits in "
@@ -143,7 +143,7 @@ models::ElectricMachine MachineConfig::Make() const {
   return models::ElectricMachine::ConstantEfficiency(efficiency, limits);
 }
 
-void BatteryConfig::Declare(ParameterSet& s, const std::string& t) {
+void BatteryConfig::Declare(base::ParameterSet& s, const std::string& t) {
   s.Section(t, "Battery: internal-resistance model P_b = U_oc I - R I^2 (book ch. 4).");
   s.Choice(Key(t, "model"), &model, {"constant", "table"},
            "Constant U_oc and R, or tables over SOC from a CSV (per module)");
@@ -186,7 +186,7 @@ models::Battery BatteryConfig::Make() const {
   return models::Battery(p);
 }
 
-void SocConfig::Declare(ParameterSet& s, const std::string& t) {
+void SocConfig::Declare(base::ParameterSet& s, const std::string& t) {
   s.Section(t, "State of charge: the grid's window, the start and the final box.");
   s.Number(Key(t, "initial"), &initial, 0.0, 1.0, "-", "SOC at the start of the cycle");
   s.Number(Key(t, "min"), &min, 0.0, 1.0, "-", "Lowest allowed SOC (the grid's lower end)");
@@ -196,14 +196,14 @@ void SocConfig::Declare(ParameterSet& s, const std::string& t) {
 }
 
 void SocConfig::Check() const {
-  if (!(min < max)) throw ConfigError("soc.min must be below soc.max");
+  if (!(min < max)) throw base::ConfigError("soc.min must be below soc.max");
   if (initial < min || initial > max) {
-    throw ConfigError("soc.initial must lie in [soc.min, soc.max] = [" + std::to_string(min) +
-                      ", " + std::to_string(max) + "]");
+    throw base::ConfigError("soc.initial must lie in [soc.min, soc.max] = [" + std::to_string(min) +
+                            ", " + std::to_string(max) + "]");
   }
-  if (final_min > final_max) throw ConfigError("soc.final_min must not exceed soc.final_max");
+  if (final_min > final_max) throw base::ConfigError("soc.final_min must not exceed soc.final_max");
   if (final_max < min || final_min > max) {
-    throw ConfigError(
+    throw base::ConfigError(
         "the final SOC box [soc.final_min, soc.final_max] must overlap [soc.min, soc.max]");
   }
 }

@@ -17,9 +17,9 @@ ConventionalParams SmallCarWithGeoEngine() {
   return p;
 }
 
-ParameterSet ConventionalProblem::Parameters() {
+base::ParameterSet ConventionalProblem::Parameters() {
   ConventionalParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   p.vehicle.Declare(s, "vehicle");
   p.gearbox.Declare(s, "gearbox");
   p.engine.Declare(s, "engine");

@@ -19,16 +19,16 @@ models::Curve CurveOver(const std::vector<double>& speeds, const std::vector<dou
                         const std::string& key) {
   if (values.size() == 1) return models::Curve::Constant(values.front());
   if (values.size() != speeds.size()) {
-    throw ConfigError("key '" + key + "' has " + std::to_string(values.size()) +
-                      " values; expected 1 (a constant) or one per speed (" +
-                      std::to_string(speeds.size()) + ")");
+    throw base::ConfigError("key '" + key + "' has " + std::to_string(values.size()) +
+                            " values; expected 1 (a constant) or one per speed (" +
+                            std::to_string(speeds.size()) + ")");
   }
   return models::Curve(speeds, values, key);
 }
 
 }  // namespace
 
-void CurveEngineConfig::Declare(ParameterSet& s, const std::string& t) {
+void CurveEngineConfig::Declare(base::ParameterSet& s, const std::string& t) {
   s.Section(t,
             "Combustion engine: a Willans line p_me = e(w) p_mf - p_me0(w) with a full-load "
             "curve over speed (book sec. 3.2), or a measured fuel map.");
@@ -81,8 +81,8 @@ std::shared_ptr<const models::Engine> CurveEngineConfig::Make(const std::string&
   }
   for (std::size_t i = 1; i < speeds.size(); ++i) {
     if (!(speeds[i] > speeds[i - 1])) {
-      throw ConfigError("key '" + Key(t, "speeds") + "' must be strictly increasing (value " +
-                        std::to_string(i + 1) + ")");
+      throw base::ConfigError("key '" + Key(t, "speeds") + "' must be strictly increasing (value " +
+                              std::to_string(i + 1) + ")");
     }
   }
   models::WillansEngineParams p = willans;
@@ -94,9 +94,9 @@ std::shared_ptr<const models::Engine> CurveEngineConfig::Make(const std::string&
     p.friction_pressure = CurveOver(speeds, friction_pressure, Key(t, "friction_pressure"));
   } else {
     if (friction_pressure.size() != 1) {
-      throw ConfigError("key '" + Key(t, "friction_pressure") +
-                        "' must be one value with the polynomial terms " +
-                        Key(t, "friction_pressure_per_speed") + "(_squared)");
+      throw base::ConfigError("key '" + Key(t, "friction_pressure") +
+                              "' must be one value with the polynomial terms " +
+                              Key(t, "friction_pressure_per_speed") + "(_squared)");
     }
     // Sampled from standstill to the top speed, so that p_me0 holds its polynomial wherever the
     // engine can run.
@@ -106,9 +106,9 @@ std::shared_ptr<const models::Engine> CurveEngineConfig::Make(const std::string&
       w[i] = lo + (hi - lo) * i / (kFrictionSamples - 1);
       pme0[i] = friction_pressure.front() + k1 * w[i] + k2 * w[i] * w[i];
       if (pme0[i] < 0.0) {
-        throw ConfigError("key '" + Key(t, "friction_pressure") +
-                          "': p_me0(w) = friction_pressure + k1 w + k2 w^2 is negative at " +
-                          std::to_string(w[i]) + " rad/s");
+        throw base::ConfigError("key '" + Key(t, "friction_pressure") +
+                                "': p_me0(w) = friction_pressure + k1 w + k2 w^2 is negative at " +
+                                std::to_string(w[i]) + " rad/s");
       }
     }
     p.friction_pressure = models::Curve(w, pme0, Key(t, "friction_pressure"));

@@ -29,15 +29,17 @@ models::GearArray StageGears(const GearboxConfig& config, const models::Gearbox&
   if (config.choice == "dp") return {};
   if (config.choice == "cycle") {
     if (!cycle.has_gear()) {
-      throw ConfigError("gearbox.gear_choice = \"cycle\" needs a cycle with a gear column; '" +
-                        cycle.name() + "' has none");
+      throw base::ConfigError(
+          "gearbox.gear_choice = \"cycle\" needs a cycle with a gear column; '" + cycle.name() +
+          "' has none");
     }
     models::GearArray gears = cycle.StageGear();
     for (Eigen::Index k = 0; k < gears.size(); ++k) {
       if (gears(k) > gearbox.num_gears()) {
-        throw ConfigError("cycle '" + cycle.name() + "' engages gear " + std::to_string(gears(k)) +
-                          " at stage " + std::to_string(k) + ", but the gearbox has " +
-                          std::to_string(gearbox.num_gears()) + " (gearbox.ratios)");
+        throw base::ConfigError("cycle '" + cycle.name() + "' engages gear " +
+                                std::to_string(gears(k)) + " at stage " + std::to_string(k) +
+                                ", but the gearbox has " + std::to_string(gearbox.num_gears()) +
+                                " (gearbox.ratios)");
       }
     }
     return gears;
@@ -47,7 +49,7 @@ models::GearArray StageGears(const GearboxConfig& config, const models::Gearbox&
                                                       config.shift_high_speed)
         .Gears(cycle);
   } catch (const std::exception& e) {
-    throw ConfigError(std::string("gearbox.shift_low_speed / shift_high_speed: ") + e.what());
+    throw base::ConfigError(std::string("gearbox.shift_low_speed / shift_high_speed: ") + e.what());
   }
 }
 

@@ -109,9 +109,9 @@ EcoDrivingParams LeafEcoDriving() {
   return p;
 }
 
-ParameterSet EcoDrivingProblem::Parameters() {
+base::ParameterSet EcoDrivingProblem::Parameters() {
   EcoDrivingParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   detail::DeclareElectricDrive(s, p.vehicle, &p.reduction_ratio, &p.reduction_efficiency, p.motor);
   p.battery.Declare(s, "battery");
   s.Section("route",
@@ -160,15 +160,15 @@ dp::Problem EcoDrivingProblem::Build(const models::Cycle& cycle, const GridSetti
   const EcoDrivingParams& p = params_;
   const Route route = MakeRoute(cycle, p.distance_step);
   const double limit = SpeedLimit(p, cycle);
-  if (!(limit > 0.0)) throw ConfigError("route.speed_limit: the cycle never moves");
+  if (!(limit > 0.0)) throw base::ConfigError("route.speed_limit: the cycle never moves");
   if (p.time_window > route.duration) {
     std::ostringstream s;
     s << "route.time_window (" << p.time_window << " s) must not exceed the cycle's duration ("
       << route.duration << " s)";
-    throw ConfigError(s.str());
+    throw base::ConfigError(s.str());
   }
   if (route.duration * limit < cycle.Distance()) {
-    throw ConfigError(
+    throw base::ConfigError(
         "route.speed_limit: the route cannot be driven in the cycle's duration "
         "below the speed limit");
   }

@@ -105,7 +105,7 @@ std::vector<std::string> TractionExogenousNames() {
   return {"vehicle_speed", "acceleration", "wheel_speed", "wheel_torque", "bus_demand_power"};
 }
 
-void DeclareElectricDrive(ParameterSet& s, VehicleConfig& vehicle, double* reduction_ratio,
+void DeclareElectricDrive(base::ParameterSet& s, VehicleConfig& vehicle, double* reduction_ratio,
                           double* reduction_efficiency, MachineConfig& motor) {
   vehicle.Declare(s, "vehicle");
   s.Section("reduction", "Fixed reduction between the traction motor and the wheels.");

@@ -33,9 +33,9 @@ models::FlywheelParameters CarFlywheel() {
   return f;
 }
 
-ParameterSet FlywheelHybridProblem::Parameters() {
+base::ParameterSet FlywheelHybridProblem::Parameters() {
   FlywheelHybridParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   p.vehicle.Declare(s, "vehicle");
   p.engine.Declare(s, "engine");
   s.Number("engine.on_speed", &p.on_speed, 1.0, 2000.0, "rad/s",
@@ -71,7 +71,7 @@ FlywheelHybridProblem::OnPoint FlywheelHybridProblem::EngineOnPoint() const {
     std::ostringstream s;
     s << "engine.on_speed (" << params_.on_speed << " rad/s) must lie between the engine's idle "
       << "and maximum speeds, [" << e.idle_speed << ", " << e.max_speed << "] rad/s";
-    throw ConfigError(s.str());
+    throw base::ConfigError(s.str());
   }
   models::Array w(1);
   w(0) = params_.on_speed;
@@ -91,11 +91,11 @@ dp::Problem FlywheelHybridProblem::Build(const models::Cycle& input_cycle,
   try {
     p.flywheel.Validate();
   } catch (const models::DataError& e) {
-    throw ConfigError(std::string("[flywheel]: ") + e.what());
+    throw base::ConfigError(std::string("[flywheel]: ") + e.what());
   }
   const double w_max = p.flywheel.max_speed, w0 = p.initial_speed_share * w_max;
   if (!(w0 >= p.flywheel.min_speed)) {
-    throw ConfigError(
+    throw base::ConfigError(
         "flywheel.initial_speed_share x flywheel.max_speed must not lie below "
         "flywheel.min_speed");
   }

@@ -6,7 +6,7 @@
 
 namespace dpem::problems {
 
-void FuelCellConfig::Declare(ParameterSet& s, const std::string& t) {
+void FuelCellConfig::Declare(base::ParameterSet& s, const std::string& t) {
   table_ = t;
   auto key = [&](const char* name) { return t + "." + name; };
   models::FuelCellParameters& p = params;
@@ -43,22 +43,23 @@ void FuelCellConfig::Declare(ParameterSet& s, const std::string& t) {
 
 models::FuelCellSystem FuelCellConfig::Make() const {
   if (!(params.limiting_current > params.internal_current)) {
-    throw ConfigError(table_ + ".limiting_current (" + std::to_string(params.limiting_current) +
-                      " A) must exceed " + table_ + ".internal_current (" +
-                      std::to_string(params.internal_current) + " A)");
+    throw base::ConfigError(table_ + ".limiting_current (" +
+                            std::to_string(params.limiting_current) + " A) must exceed " + table_ +
+                            ".internal_current (" + std::to_string(params.internal_current) +
+                            " A)");
   }
   models::FuelCellSystem system = [&] {
     try {
       return models::FuelCellSystem(params);
     } catch (const models::DataError& e) {
-      throw ConfigError(table_ + ": " + e.what());
+      throw base::ConfigError(table_ + ": " + e.what());
     }
   }();
   if (!(system.max_net_power() > min_power)) {
     std::ostringstream s;
     s << table_ << ".min_power (" << min_power << " W) must lie below the system's maximum net "
       << "power, " << system.max_net_power() << " W with these parameters";
-    throw ConfigError(s.str());
+    throw base::ConfigError(s.str());
   }
   return system;
 }

@@ -109,9 +109,9 @@ SocConfig MiraiSoc() {
   return s;
 }
 
-ParameterSet FuelCellHevProblem::Parameters() {
+base::ParameterSet FuelCellHevProblem::Parameters() {
   FuelCellHevParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   detail::DeclareElectricDrive(s, p.vehicle, &p.reduction_ratio, &p.reduction_efficiency, p.motor);
   p.fuel_cell.Declare(s, "fuel_cell");
   s.Section("dcdc", "The fuel cell's DC/DC (boost) converter onto the bus.");
@@ -177,7 +177,7 @@ dp::Problem FuelCellHevProblem::Build(const models::Cycle& input_cycle,
   const int state_points = grids.state_points > 0 ? grids.state_points : p.state_points;
   const int input_points = grids.input_points > 0 ? grids.input_points : p.input_points;
   if (input_points < 3) {
-    throw ConfigError(
+    throw base::ConfigError(
         "the fuel-cell problem needs at least 3 input points (off, min_power, "
         "maximum); got " +
         std::to_string(input_points));

@@ -11,9 +11,9 @@
 
 namespace dpem::problems {
 
-ParameterSet ParallelHevProblem::Parameters() {
+base::ParameterSet ParallelHevProblem::Parameters() {
   ParallelHevParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   p.vehicle.Declare(s, "vehicle");
   p.gearbox.Declare(s, "gearbox");
   p.engine.Declare(s, "engine");
@@ -49,9 +49,10 @@ namespace {
 
 void CheckControl(const ParallelHevParams& p) {
   p.soc.Check();
-  if (!(p.split_min < p.split_max)) throw ConfigError("control.split_min must be below split_max");
+  if (!(p.split_min < p.split_max))
+    throw base::ConfigError("control.split_min must be below split_max");
   if (p.gear_state && p.gearbox.choice != "dp") {
-    throw ConfigError(
+    throw base::ConfigError(
         "control.gear_state needs gearbox.gear_choice = \"dp\" (the DP chooses the gear)");
   }
 }
@@ -123,17 +124,17 @@ dp::Problem ParallelHevProblem::BuildStages(const models::Array& speed,
   CheckControl(p);
   const Eigen::Index n = speed.size();
   if (n < 1 || acceleration.size() != n || (grade.size() != 0 && grade.size() != n)) {
-    throw ConfigError(
+    throw base::ConfigError(
         "BuildStages: speed, acceleration (and grade, when given) need one entry per "
         "stage and at least one stage");
   }
   if (!speed.allFinite() || (speed < 0.0).any() || !acceleration.allFinite() ||
       (grade.size() > 0 && !grade.allFinite())) {
-    throw ConfigError(
+    throw base::ConfigError(
         "BuildStages: speeds must be finite and >= 0, accelerations and grades finite");
   }
   if (p.gearbox.choice == "cycle") {
-    throw ConfigError(
+    throw base::ConfigError(
         "gearbox.gear_choice = \"cycle\" needs a cycle's gear column; stages have none");
   }
   const models::Vehicle vehicle(p.vehicle.params);
@@ -153,7 +154,8 @@ dp::Problem ParallelHevProblem::BuildStages(const models::Array& speed,
                                                           p.gearbox.shift_low_speed,
                                                           p.gearbox.shift_high_speed);
       } catch (const std::exception& e) {
-        throw ConfigError(std::string("gearbox.shift_low_speed / shift_high_speed: ") + e.what());
+        throw base::ConfigError(std::string("gearbox.shift_low_speed / shift_high_speed: ") +
+                                e.what());
       }
     }();
     // Each stage on its own: coming from rest (up-shifts) or from the top speed (down-shifts).

@@ -2,7 +2,7 @@
 
 namespace dpem::problems {
 
-void PneumaticEngineConfig::Declare(ParameterSet& s, const std::string& t) {
+void PneumaticEngineConfig::Declare(base::ParameterSet& s, const std::string& t) {
   models::PneumaticEngineParams& p = params;
   auto key = [&](const char* name) { return t + "." + name; };
   s.Section(t,

@@ -44,9 +44,9 @@ models::WillansEngineParams PneumaticConventionalEngine(const PneumaticHybridPar
   return w;  // drag torque: the Willans line at zero fuel, -p_me0 V_d / (4 pi) = -T_0
 }
 
-ParameterSet PneumaticHybridProblem::Parameters() {
+base::ParameterSet PneumaticHybridProblem::Parameters() {
   PneumaticHybridParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   p.vehicle.Declare(s, "vehicle");
   p.gearbox.Declare(s, "gearbox");
   p.engine.Declare(s, "engine");
@@ -72,7 +72,7 @@ dp::Problem PneumaticHybridProblem::Build(const models::Cycle& input_cycle,
   const PneumaticHybridParams& p = params_;
   p.tank.Check();
   if (p.gearbox.choice == "dp") {
-    throw ConfigError(
+    throw base::ConfigError(
         "gearbox.gear_choice = \"dp\" is not available for the pneumatic hybrid; "
         "use \"schedule\" or \"cycle\"");
   }

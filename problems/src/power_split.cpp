@@ -147,9 +147,9 @@ PowerSplitParams PriusJpn1998Params(const models::ParameterTable& t) {
   return p;
 }
 
-ParameterSet PowerSplitProblem::Parameters() {
+base::ParameterSet PowerSplitProblem::Parameters() {
   PowerSplitParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   p.vehicle.Declare(s, "vehicle");
   s.Section("transmission",
             "Planetary gear (engine on the carrier, MG1 on the sun, MG2 and the final drive on the "
@@ -203,7 +203,7 @@ dp::Problem PowerSplitProblem::Build(const models::Cycle& input_cycle,
   const PowerSplitParams& p = params_;
   p.soc.Check();
   if (!(p.transmission.ring_teeth > p.transmission.sun_teeth)) {
-    throw ConfigError("transmission.ring_teeth must exceed transmission.sun_teeth");
+    throw base::ConfigError("transmission.ring_teeth must exceed transmission.sun_teeth");
   }
   const models::Cycle cycle = detail::CycleAtStep(input_cycle, p.step);
   const models::Vehicle vehicle(p.vehicle.params);

@@ -35,8 +35,8 @@ const std::vector<std::pair<std::string, Factory>>& Registry() {
 
 }  // namespace
 
-ParameterSet PowertrainProblem::Config() {
-  ParameterSet s = Parameters();
+base::ParameterSet PowertrainProblem::Config() {
+  base::ParameterSet s = Parameters();
   s.CycleName("cycle", &cycle_,
               "The driving cycle when --cycle (Python: cycle=) names none, \"\" for nedc; a file "
               "is taken relative to this one");
@@ -60,7 +60,7 @@ std::unique_ptr<PowertrainProblem> MakeProblem(const std::string& name) {
   }
   std::string list;
   for (const auto& n : ProblemNames()) list += (list.empty() ? "" : ", ") + n;
-  throw ConfigError("unknown problem '" + name + "'; known problems: " + list);
+  throw base::ConfigError("unknown problem '" + name + "'; known problems: " + list);
 }
 
 }  // namespace dpem::problems

@@ -141,9 +141,9 @@ SocConfig CityBusSoc() {
   return s;
 }
 
-ParameterSet SeriesHevProblem::Parameters() {
+base::ParameterSet SeriesHevProblem::Parameters() {
   SeriesHevParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   detail::DeclareElectricDrive(s, p.vehicle, &p.reduction_ratio, &p.reduction_efficiency, p.motor);
   p.engine.Declare(s, "engine");
   p.generator.Declare(s, "generator", "Generator on the engine shaft (P_el < 0 generating)");
@@ -243,7 +243,7 @@ dp::Problem SeriesHevProblem::Build(const models::Cycle& input_cycle,
   const auto engine = MakeEngine(p);
   models::OperatingLine line = MakeLine(p, *engine);
   const double max_power = std::min(line.max_power, p.generator.max_power);
-  if (!(max_power > 0.0)) throw ConfigError("generator.max_power must be positive");
+  if (!(max_power > 0.0)) throw base::ConfigError("generator.max_power must be positive");
   const models::ElectricMachine motor = p.motor.Make();
   detail::SeriesTraction traction = detail::MakeSeriesTraction(p, cycle, motor);
 

@@ -83,9 +83,9 @@ SupercapacitorConfig LeafSupercapacitor() {
   return s;
 }
 
-ParameterSet SupercapEvProblem::Parameters() {
+base::ParameterSet SupercapEvProblem::Parameters() {
   SupercapEvParams& p = params_;
-  ParameterSet s;
+  base::ParameterSet s;
   detail::DeclareElectricDrive(s, p.vehicle, &p.reduction_ratio, &p.reduction_efficiency, p.motor);
   p.battery.Declare(s, "battery");
   p.supercap.Declare(s, "supercap");
@@ -119,9 +119,9 @@ dp::Problem SupercapEvProblem::Build(const models::Cycle& input_cycle,
   const models::Supercapacitor supercap = p.supercap.Make();
   const double u_min = supercap.parameters().min_voltage, u_max = supercap.parameters().max_voltage;
   if (!(p.initial_voltage >= u_min && p.initial_voltage <= u_max)) {
-    throw ConfigError("supercap.initial_voltage (" + std::to_string(p.initial_voltage) +
-                      " V) must lie between the module's lowest and rated voltages, [" +
-                      std::to_string(u_min) + ", " + std::to_string(u_max) + "] V");
+    throw base::ConfigError("supercap.initial_voltage (" + std::to_string(p.initial_voltage) +
+                            " V) must lie between the module's lowest and rated voltages, [" +
+                            std::to_string(u_min) + ", " + std::to_string(u_max) + "] V");
   }
   const models::Cycle cycle = detail::CycleAtStep(input_cycle, p.step);
   const models::ElectricMachine motor = p.motor.Make();

@@ -4,7 +4,7 @@
 
 namespace dpem::problems {
 
-void SupercapacitorConfig::Declare(ParameterSet& s, const std::string& t) {
+void SupercapacitorConfig::Declare(base::ParameterSet& s, const std::string& t) {
   table_ = t;
   auto key = [&](const char* name) { return t + "." + name; };
   s.Section(t,
@@ -23,15 +23,15 @@ void SupercapacitorConfig::Declare(ParameterSet& s, const std::string& t) {
 
 models::Supercapacitor SupercapacitorConfig::Make() const {
   if (!(cell.min_voltage < cell.max_voltage)) {
-    throw ConfigError(table_ + ".cell_min_voltage (" + std::to_string(cell.min_voltage) +
-                      " V) must lie below " + table_ + ".cell_max_voltage (" +
-                      std::to_string(cell.max_voltage) + " V)");
+    throw base::ConfigError(table_ + ".cell_min_voltage (" + std::to_string(cell.min_voltage) +
+                            " V) must lie below " + table_ + ".cell_max_voltage (" +
+                            std::to_string(cell.max_voltage) + " V)");
   }
   try {
     return models::Supercapacitor(
         models::SeriesParallelSupercapacitor(cell, cells_in_series, strings_in_parallel));
   } catch (const models::DataError& e) {
-    throw ConfigError(table_ + ": " + e.what());
+    throw base::ConfigError(table_ + ": " + e.what());
   }
 }
 

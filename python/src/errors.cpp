@@ -2,15 +2,15 @@
 // (DataError), both ValueErrors, with the C++ message unchanged so that Python and the command
 // line report the same text.
 #include "bindings.hpp"
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/data_error.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::python {
 
 namespace py = pybind11;
 
 void RegisterErrors(py::module_& m) {
-  py::register_exception<problems::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<base::ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::register_exception<models::DataError>(m, "DataError", PyExc_ValueError);
 }
 

@@ -28,7 +28,7 @@ dp::Problem BuildOrThrow(const problems::PowertrainProblem& problem, const model
                          const problems::GridSettings& grids) {
   try {
     return problem.Build(cycle, grids);
-  } catch (const problems::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     throw RunError(e.what());
   } catch (const models::DataError& e) {
     throw RunError(e.what());

@@ -5,7 +5,7 @@
 #include <functional>
 #include <limits>
 
-#include "dpem/problems/parameter_set.hpp"
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/study/run_error.hpp"
 
 namespace dpem::study {
@@ -23,7 +23,7 @@ E Parsed(const std::string& text, E fallback) {
   return v ? *v : fallback;
 }
 
-void DeclareSolver(problems::ParameterSet& s, SolverValues& v) {
+void DeclareSolver(base::ParameterSet& s, SolverValues& v) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   s.Section("solver", "The DP solver's options (dp::Options) that change a result.");
   s.Choice("solver.boundary", &v.boundary, dp::SpellingNames<dp::Boundary>(),
@@ -53,7 +53,7 @@ void DeclareSolver(problems::ParameterSet& s, SolverValues& v) {
 }
 
 // The [sdp] table; its grids are [grid]'s and its cycle the problem's `cycle`.
-void DeclareSdp(problems::ParameterSet& s, SdpRequest& r, bool* evaluate) {
+void DeclareSdp(base::ParameterSet& s, SdpRequest& r, bool* evaluate) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   s.Section("sdp", "The stochastic DP (dpem sdp): its training, its solver and its controller.");
   s.Text("sdp.train_cycles", &r.train_cycles,
@@ -125,9 +125,9 @@ dp::Options SolverValues::ApplyTo(dp::Options o) const {
   return o;
 }
 
-problems::ParameterSet RunParameters(RunValues& v, problems::PowertrainProblem& problem,
-                                     controllers::ControllerSettings* settings) {
-  problems::ParameterSet s = problem.Config();
+base::ParameterSet RunParameters(RunValues& v, problems::PowertrainProblem& problem,
+                                 controllers::ControllerSettings* settings) {
+  base::ParameterSet s = problem.Config();
   s.Section("run", "What to run: `dpem run FILE` runs it (flags given there override).");
   s.Choice("run.command", &v.command, {"solve", "compare", "sdp"},
            "solve, compare the controllers, or train the stochastic DP");
@@ -158,20 +158,20 @@ namespace {
 // `command` decides which tables the file may hold ([sdp] or [solver]).
 RunFile LoadRun(const std::string& problem, const std::string& command, const std::string& source,
                 const controllers::ControllerRegistry& registry,
-                const std::function<void(problems::ParameterSet&)>& load) {
+                const std::function<void(base::ParameterSet&)>& load) {
   RunFile r;
   try {
     r.values.problem = problem;
     if (!command.empty()) r.values.command = command;
     if (r.values.problem.empty()) {
-      throw problems::ConfigError(source + ": no [run] problem: the run file names its problem");
+      throw base::ConfigError(source + ": no [run] problem: the run file names its problem");
     }
     r.problem = problems::MakeProblem(r.values.problem);
     r.values.solver = SolverValues::From(r.problem->DefaultOptions());
     r.settings = registry.DefaultSettings();
-    problems::ParameterSet s = RunParameters(r.values, *r.problem, &r.settings);
+    base::ParameterSet s = RunParameters(r.values, *r.problem, &r.settings);
     load(s);
-  } catch (const problems::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     throw RunError(e.what());
   }
   if (const std::string bad = r.settings.Validate(); !bad.empty()) {
@@ -190,20 +190,20 @@ std::string AbsoluteIfFile(const std::string& spec) {
 RunFile LoadRunFile(const std::string& file, const controllers::ControllerRegistry& registry) {
   std::string problem, command;
   try {
-    problem = problems::ParameterSet::PeekText(file, "run.problem");
-    command = problems::ParameterSet::PeekText(file, "run.command");
-  } catch (const problems::ConfigError& e) {
+    problem = base::ParameterSet::PeekText(file, "run.problem");
+    command = base::ParameterSet::PeekText(file, "run.command");
+  } catch (const base::ConfigError& e) {
     throw RunError(e.what());
   }
   return LoadRun(problem, command, file, registry,
-                 [&](problems::ParameterSet& s) { s.LoadFile(file); });
+                 [&](base::ParameterSet& s) { s.LoadFile(file); });
 }
 
 RunFile LoadRunText(const std::string& text, const std::string& problem, const std::string& source,
                     const std::filesystem::path& base_dir,
                     const controllers::ControllerRegistry& registry) {
   return LoadRun(problem, "", source, registry,
-                 [&](problems::ParameterSet& s) { s.LoadString(text, source, base_dir); });
+                 [&](base::ParameterSet& s) { s.LoadString(text, source, base_dir); });
 }
 
 std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& problem,
@@ -220,10 +220,10 @@ std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& probl
     }
     values.sdp.train_cycles = training;
   }
-  problems::ParameterSet cycle_key;
+  base::ParameterSet cycle_key;
   cycle_key.CycleName("cycle", &spec, "");
   problem.Config().LoadString(cycle_key.ToToml(), "the resolved run");
-  problems::ParameterSet s = RunParameters(values, problem, settings);
+  base::ParameterSet s = RunParameters(values, problem, settings);
   return "# The resolved run: `dpem run THIS_FILE` reproduces it.\n" + s.ToToml();
 }
 

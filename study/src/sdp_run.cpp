@@ -67,7 +67,7 @@ SdpRun SdpBuiltin(const problems::PowertrainProblem& problem, const SdpRequest& 
   sdp::SdpResult& result = out.result;
   try {
     result = sdp::TrainSdp(*hev, training, options);
-  } catch (const problems::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     throw RunError(e.what());
   } catch (const models::DataError& e) {
     throw RunError(e.what());

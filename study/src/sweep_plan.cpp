@@ -192,11 +192,11 @@ SweepPlan SweepPlan::Load(const std::filesystem::path& file, int64_t max_points)
     std::unique_ptr<problems::PowertrainProblem> problem;
     try {
       problem = problems::MakeProblem(plan.problem_);
-    } catch (const problems::ConfigError& e) {
+    } catch (const base::ConfigError& e) {
       throw RunError(file.string() + ": " + e.what());
     }
     controllers::ControllerSettings settings = RunFileRegistry().DefaultSettings();
-    const problems::ParameterSet known = RunParameters(values, *problem, &settings);
+    const base::ParameterSet known = RunParameters(values, *problem, &settings);
     auto check = [&](const std::string& key) {
       if (key == "run.problem" || key == "run.command") {
         throw RunError(file.string() + ": [sweep] " + key + ": one sweep is one problem's");

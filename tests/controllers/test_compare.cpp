@@ -206,7 +206,7 @@ TEST(Registry, DefaultSettingsHoldEveryTableOnceAndReadTomlBack) {
   t.LoadString(s.ToToml(), "written.toml");
   EXPECT_EQ(t.ToJson("shooting"), s.ToJson("shooting"));
   EXPECT_EQ(t.ToJson("ecms")["shoot"], false);
-  EXPECT_THROW(s.LoadString("[ecms]\nequivalence = 2\n", "bad.toml"), problems::ConfigError);
+  EXPECT_THROW(s.LoadString("[ecms]\nequivalence = 2\n", "bad.toml"), dpem::base::ConfigError);
   EXPECT_THROW(s.Get<EcmsOptions>("shooting"), std::logic_error);
   // A shared table has one set of values: ECMS and PMP shoot with the same bracket.
   s.Get<ShootingOptions>("shooting").lower = 5.0;

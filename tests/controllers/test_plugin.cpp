@@ -60,7 +60,7 @@ class ConstantPower final : public dp::Controller {
   int signal_ = -1;
 };
 
-void DeclareConstantPower(problems::ParameterSet& s, const std::string& t,
+void DeclareConstantPower(dpem::base::ParameterSet& s, const std::string& t,
                           ConstantPowerOptions& o) {
   s.Section(t, "A test controller: the battery at a constant power.");
   s.Number(t + ".battery_power", &o.battery_power, -1e5, 1e5, "W", "Battery power held");

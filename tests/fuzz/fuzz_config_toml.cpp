@@ -5,18 +5,18 @@
 #include <cstdint>
 #include <string>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/data_error.hpp"
 #include "dpem/problems/parallel_hev.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   dpem::problems::ParallelHevProblem problem;
   try {
-    dpem::problems::ParameterSet parameters = problem.Parameters();
+    dpem::base::ParameterSet parameters = problem.Parameters();
     parameters.LoadString(text, "fuzz.toml");
     parameters.Validate();
-  } catch (const dpem::problems::ConfigError&) {
+  } catch (const dpem::base::ConfigError&) {
   } catch (const dpem::models::DataError&) {
   }
   return 0;

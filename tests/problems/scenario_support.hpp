@@ -32,7 +32,7 @@ inline void ExpectConfigError(const std::string& problem, const std::string& tom
     bad->Parameters().LoadString(toml, "bad.toml");
     (void)bad->Build(models::NedcCycle(), {});
     ADD_FAILURE() << "no ConfigError for " << toml;
-  } catch (const problems::ConfigError& e) {
+  } catch (const dpem::base::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
   }
 }

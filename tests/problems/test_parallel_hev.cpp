@@ -188,7 +188,7 @@ TEST(ParallelHev, ThePreviousGearStateChargesEachShift) {
   pr::ParallelHevParams wrong;
   wrong.gear_state = true;  // without the DP choosing the gear
   EXPECT_THROW(pr::ParallelHevProblem(wrong).Build(models::BuiltinCycle("ece15"), {}),
-               pr::ConfigError);
+               dpem::base::ConfigError);
 }
 
 TEST(ParallelHev, DiscreteEngineAndGearStatesGiveTheResultsOfInterpolatedOnes) {

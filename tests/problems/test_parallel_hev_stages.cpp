@@ -4,10 +4,10 @@
 
 #include <cmath>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/dp.hpp"
 #include "dpem/models/builtin_cycles.hpp"
 #include "dpem/problems/parallel_hev.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dp = dpem::dp;
 namespace models = dpem::models;
@@ -72,8 +72,8 @@ TEST(ParallelHevStages, GearsComeFromTheScheduleWithoutHysteresis) {
 TEST(ParallelHevStages, BadArraysAndTheCycleGearChoiceAreConfigErrors) {
   pr::ParallelHevProblem problem;
   models::Array two = models::Array::Ones(2), three = models::Array::Ones(3);
-  EXPECT_THROW(problem.BuildStages(two, three, models::Array(), {}), pr::ConfigError);
-  EXPECT_THROW(problem.BuildStages(-two, two, models::Array(), {}), pr::ConfigError);
+  EXPECT_THROW(problem.BuildStages(two, three, models::Array(), {}), dpem::base::ConfigError);
+  EXPECT_THROW(problem.BuildStages(-two, two, models::Array(), {}), dpem::base::ConfigError);
   problem.params().gearbox.choice = "cycle";
-  EXPECT_THROW(problem.BuildStages(two, two, models::Array(), {}), pr::ConfigError);
+  EXPECT_THROW(problem.BuildStages(two, two, models::Array(), {}), dpem::base::ConfigError);
 }

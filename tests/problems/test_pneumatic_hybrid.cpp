@@ -359,17 +359,17 @@ TEST(PneumaticHybrid, ConfigRoundTripsAndBadValuesAreNamed) {
   try {
     pr::PneumaticHybridProblem(p).Build(models::BuiltinCycle("ece15"), {});
     FAIL() << "no error";
-  } catch (const pr::ConfigError& e) {
+  } catch (const dpem::base::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("tank.initial_pressure"), std::string::npos) << e.what();
   }
   pr::PneumaticHybridParams by_dp;
   by_dp.gearbox.choice = "dp";
   EXPECT_THROW(pr::PneumaticHybridProblem(by_dp).Build(models::BuiltinCycle("ece15"), {}),
-               pr::ConfigError);
+               dpem::base::ConfigError);
   try {
     again.Parameters().LoadString("[control]\nmodes = \"air\"\n", "bad.toml");
     FAIL() << "no error";
-  } catch (const pr::ConfigError& e) {
+  } catch (const dpem::base::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("control.modes"), std::string::npos) << e.what();
   }
   EXPECT_EQ(pr::MakeProblem("pneumatic")->name(), "pneumatic");

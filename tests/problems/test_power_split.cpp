@@ -458,12 +458,13 @@ TEST(PowerSplit, ConfigRoundTripsAndBadValuesAreNamed) {
   try {
     again.Parameters().LoadString("[transmission]\nsun_teeth = 0\n", "bad.toml");
     FAIL() << "no error";
-  } catch (const pr::ConfigError& e) {
+  } catch (const dpem::base::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("transmission.sun_teeth"), std::string::npos) << e.what();
   }
   pr::PowerSplitParams p;
   p.transmission.ring_teeth = 20.0;
-  EXPECT_THROW(pr::PowerSplitProblem(p).Build(models::BuiltinCycle("ece15"), {}), pr::ConfigError);
+  EXPECT_THROW(pr::PowerSplitProblem(p).Build(models::BuiltinCycle("ece15"), {}),
+               dpem::base::ConfigError);
   EXPECT_EQ(pr::MakeProblem("power-split")->name(), "power-split");
 }
 

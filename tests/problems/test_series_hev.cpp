@@ -341,7 +341,7 @@ TEST(SeriesHev, RegisteredAndItsConfigReadsBack) {
   try {
     (void)bad->Build(models::Jp1015Cycle(), {});
     ADD_FAILURE() << "no ConfigError";
-  } catch (const pr::ConfigError& e) {
+  } catch (const dpem::base::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("engine.max_torque"), std::string::npos) << e.what();
   }
 }

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/dp/problem.hpp"
 #include "dpem/models/cycle.hpp"
 #include "dpem/models/electric_machine.hpp"
 #include "dpem/models/vehicle.hpp"
 #include "dpem/problems/component_config.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems::detail {
 
@@ -54,7 +54,7 @@ dp::ExogenousTable TractionExogenous(const ElectricTraction& traction, double au
 std::vector<std::string> TractionExogenousNames();
 
 // The drive's TOML tables: [vehicle], [reduction] (ratio, efficiency) and [motor].
-void DeclareElectricDrive(ParameterSet& set, VehicleConfig& vehicle, double* reduction_ratio,
+void DeclareElectricDrive(base::ParameterSet& set, VehicleConfig& vehicle, double* reduction_ratio,
                           double* reduction_efficiency, MachineConfig& motor);
 
 }  // namespace dpem::problems::detail

@@ -7,8 +7,9 @@
 
 namespace dpem::problems::detail {
 
-// ParameterSet::Resolve(value); throws ConfigError naming `key` when value is empty or the file
-// (a MAT-file without its "#variables" selection) does not exist.
+// The path `value` names ("data:" relative to the reference data directory); throws ConfigError
+// naming `key` when value is empty or the file (a MAT-file without its "#variables" selection) does
+// not exist.
 std::filesystem::path RequiredFile(const std::string& value, const std::string& key);
 
 }  // namespace dpem::problems::detail

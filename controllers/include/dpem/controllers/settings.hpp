@@ -13,7 +13,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "dpem/problems/parameter_set.hpp"
+#include "dpem/base/parameter_set.hpp"
 
 namespace dpem::controllers {
 
@@ -24,7 +24,7 @@ class ParameterSection {
   virtual ~ParameterSection() = default;
   const std::string& table() const { return table_; }
   // Adds the table's section and its keys ("table.key") bound to this object.
-  virtual void Declare(problems::ParameterSet& set) = 0;
+  virtual void Declare(base::ParameterSet& set) = 0;
   // The values' consistency together (beyond each key's range), "" when fine.
   virtual std::string Validate() const = 0;
   virtual std::unique_ptr<ParameterSection> Clone() const = 0;
@@ -38,10 +38,10 @@ class ParameterSection {
 template <class Options>
 class OptionsSection final : public ParameterSection {
  public:
-  using Declarer = void (*)(problems::ParameterSet&, const std::string& table, Options&);
+  using Declarer = void (*)(base::ParameterSet&, const std::string& table, Options&);
   OptionsSection(std::string table, Declarer declare, Options defaults = {})
       : ParameterSection(std::move(table)), declare_(declare), value(std::move(defaults)) {}
-  void Declare(problems::ParameterSet& set) override { declare_(set, table(), value); }
+  void Declare(base::ParameterSet& set) override { declare_(set, table(), value); }
   std::string Validate() const override {
     if constexpr (requires(const Options& o) { o.Validate(); }) {
       return value.Validate();
@@ -82,9 +82,9 @@ class ControllerSettings {
   std::vector<std::string> Tables() const;
 
   // Every table's keys, bound to this object (valid while it lives and no section is added).
-  problems::ParameterSet Parameters();
+  base::ParameterSet Parameters();
   // The same added to another set (a run file's, beside the problem's tables).
-  void Declare(problems::ParameterSet& set);
+  void Declare(base::ParameterSet& set);
   // Loads a TOML file or text into the tables: unknown tables or keys and values out of range are
   // ConfigErrors naming the file, line and key.
   void LoadFile(const std::string& path);

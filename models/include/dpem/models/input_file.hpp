@@ -1,6 +1,6 @@
-// Reading an input file (cycle, component map, configuration) with its limits checked first: it
-// must be a regular file (not a folder, a device such as /dev/zero, or a pipe) and at most
-// kMaxInputFileBytes long, so that a wrong path never reads without end or fills the memory.
+// Reading an input file (cycle, component map) with base::ReadInputFile's limits (a regular file
+// of at most base::kMaxInputFileBytes), failing with the models' own DataError, which the callers
+// of every reader catch.
 #pragma once
 
 #include <cstdint>
@@ -8,9 +8,6 @@
 #include <string>
 
 namespace dpem::models {
-
-// 16 MiB: a 10 Hz cycle of a whole day in CSV is about 20 MB less; a component map is kilobytes.
-inline constexpr int64_t kMaxInputFileBytes = int64_t{16} << 20;
 
 // The size of a file that passes those checks (for readers that open it themselves, such as the
 // MAT-file reader). Throws DataError naming the path and what is wrong.

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/air_tank.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
@@ -14,7 +14,7 @@ struct AirTankConfig {
   double initial_pressure = 10.0e5;    // Pa
   double final_min_pressure = 10.0e5;  // Pa, the final box's lower end
   double final_max_pressure = 20.0e5;  // Pa, the final box's upper end
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
   // Throws ConfigError when the limits, the start and the box are inconsistent.
   void Check() const;
 };

@@ -7,19 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/battery.hpp"
 #include "dpem/models/electric_machine.hpp"
 #include "dpem/models/engine.hpp"
 #include "dpem/models/engine_willans.hpp"
 #include "dpem/models/gearbox.hpp"
 #include "dpem/models/vehicle.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
 struct VehicleConfig {
   models::VehicleParams params;
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
 };
 
 struct GearboxConfig {
@@ -30,7 +30,7 @@ struct GearboxConfig {
   // The schedule's engine-speed band (rad/s): shift up above the high, down below the low speed.
   double shift_low_speed = 1200.0 * 3.14159265358979323846 / 30.0;
   double shift_high_speed = 2500.0 * 3.14159265358979323846 / 30.0;
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
 };
 
 struct EngineConfig {
@@ -42,7 +42,7 @@ struct EngineConfig {
   std::string fuel_map;              // map model: the long-format fuel-rate CSV
   std::string max_torque_curve;      // map model: the full-load (and closed-throttle) torque CSV
   double map_drag_torque = -20.0;    // map model without a closed-throttle column (N m)
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
   // Throws ConfigError or models::DataError.
   std::shared_ptr<const models::Engine> Make() const;
 };
@@ -67,7 +67,7 @@ struct MachineConfig {
   double loss_per_speed_squared = 0.0;   // k20 (W s^2/rad^2)
   double loss_per_torque_squared = 0.0;  // k02 (W/(N m)^2)
   double loss_per_speed_torque = 0.0;    // k11 (W s/(rad N m))
-  void Declare(ParameterSet& set, const std::string& table, const std::string& what);
+  void Declare(base::ParameterSet& set, const std::string& table, const std::string& what);
   models::ElectricMachine Make() const;
 
  private:
@@ -86,7 +86,7 @@ struct BatteryConfig {
   std::string table;  // table model: soc, ocv_V, r_discharge_ohm, r_charge_ohm per module
   int modules_in_series = 1;
   int strings_in_parallel = 1;
-  void Declare(ParameterSet& set, const std::string& table_name);
+  void Declare(base::ParameterSet& set, const std::string& table_name);
   models::Battery Make() const;
 };
 
@@ -97,7 +97,7 @@ struct SocConfig {
   double max = 0.6;
   double final_min = 0.5;
   double final_max = 0.6;
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
   // Throws ConfigError when the window, start and box are inconsistent.
   void Check() const;
 };

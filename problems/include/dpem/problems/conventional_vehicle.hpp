@@ -63,7 +63,7 @@ class ConventionalProblem final : public PowertrainProblem {
   std::string description() const override {
     return "conventional car, mid-size: gear chosen by DP, previous gear as state (shift penalty)";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   EngineEfficiencyMap EngineMap() const override;

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/engine.hpp"
 #include "dpem/models/engine_willans.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
@@ -51,7 +51,7 @@ struct CurveEngineConfig {
   double map_drag_torque = -20.0;  // map model without a closed-throttle column (N m)
 
   // Declares the keys into `table`, with the former spellings as read-only aliases.
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
   // Throws ConfigError (lists of the wrong length, speeds not increasing, a negative polynomial
   // friction pressure, a missing map file) or models::DataError.
   std::shared_ptr<const models::Engine> Make(const std::string& table = "engine") const;

@@ -80,7 +80,7 @@ class EcoDrivingProblem final : public PowertrainProblem {
     return "optimal speed trajectory over distance (EV, Nissan Leaf 2011): speed and time states, "
            "force input, arrival time window, battery energy cost";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   dp::Options DefaultOptions() const override;

@@ -55,7 +55,7 @@ class FlywheelHybridProblem final : public PowertrainProblem {
     return "flywheel hybrid with a CVT (mid-size car): flywheel speed state, engine on/off at its "
            "best point";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   dp::Options DefaultOptions() const override;

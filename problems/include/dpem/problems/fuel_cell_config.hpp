@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/fuel_cell.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
@@ -14,7 +14,7 @@ struct FuelCellConfig {
   // The system is off (P_net = 0) or delivers at least this net power (W): below it the cells'
   // voltage approaches open circuit, where they age fastest.
   double min_power = 0.0;
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
   // Throws ConfigError naming the key when the parameters are inconsistent (limiting current not
   // above the internal current, min_power above the system's maximum net power).
   models::FuelCellSystem Make() const;

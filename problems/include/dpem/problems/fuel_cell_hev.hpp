@@ -73,7 +73,7 @@ class FuelCellHevProblem final : public PowertrainProblem {
     return "fuel-cell HEV (Toyota Mirai 2015): SOC state, fuel-cell net power input, hydrogen "
            "cost";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   dp::Options DefaultOptions() const override;

@@ -51,7 +51,7 @@ class ParallelHevProblem final : public PowertrainProblem {
   std::string description() const override {
     return "parallel HEV, mid-size car: SOC state, torque split (and gear) input";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   // The same problem over given stage conditions instead of a cycle, for stochastic DP, where a
   // "stage" is a state of a driver model: stage k runs at the mean speed speed[k] (m/s, standstill

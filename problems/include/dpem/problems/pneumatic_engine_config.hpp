@@ -4,14 +4,14 @@
 
 #include <string>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/pneumatic_engine.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
 struct PneumaticEngineConfig {
   models::PneumaticEngineParams params;
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
 };
 
 }  // namespace dpem::problems

@@ -68,7 +68,7 @@ class PneumaticHybridProblem final : public PowertrainProblem {
   std::string description() const override {
     return "pneumatic hybrid engine, small car: tank pressure state, mode and setting inputs";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   dp::Options DefaultOptions() const override;

@@ -78,7 +78,7 @@ class PowerSplitProblem final : public PowertrainProblem {
   std::string description() const override {
     return "power-split HEV (Toyota THS, Prius 1998): SOC state, engine speed and torque inputs";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   dp::Options DefaultOptions() const override;

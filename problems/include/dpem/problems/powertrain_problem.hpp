@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
 #include "dpem/dp/trajectory.hpp"
 #include "dpem/models/cycle.hpp"
 #include "dpem/problems/engine_efficiency_map.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
@@ -67,9 +67,9 @@ class PowertrainProblem {
   virtual std::string description() const = 0;
 
   // The parameters, bound to this object (valid while it lives): load TOML into them, write them.
-  virtual ParameterSet Parameters() = 0;
+  virtual base::ParameterSet Parameters() = 0;
   // Parameters() and the keys every problem's file has: the top-level `cycle`.
-  ParameterSet Config();
+  base::ParameterSet Config();
   void LoadConfig(const std::filesystem::path& toml) { Config().LoadFile(toml); }
   std::string ConfigToml() { return Config().ToToml(); }
   // The cycle the configuration names (`cycle = "udds"`, a file relative to the TOML file made

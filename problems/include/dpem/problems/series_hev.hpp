@@ -71,7 +71,7 @@ class SeriesHevProblem final : public PowertrainProblem {
     return "series HEV, 12 m city bus: SOC state, engine-generator power input (on/off state "
            "with start costs as an option)";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   std::vector<std::string> Traits() const override;

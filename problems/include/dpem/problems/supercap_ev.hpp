@@ -74,7 +74,7 @@ class SupercapEvProblem final : public PowertrainProblem {
     return "battery EV with a supercapacitor (Nissan Leaf 2011): supercapacitor voltage state, "
            "DC/DC power input, battery losses or energy cost";
   }
-  ParameterSet Parameters() override;
+  base::ParameterSet Parameters() override;
   dp::Problem Build(const models::Cycle& cycle, const GridSettings& grids) const override;
   EnergyAccounting Accounting() const override;
   dp::Options DefaultOptions() const override;

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/models/supercapacitor.hpp"
-#include "dpem/problems/parameter_set.hpp"
 
 namespace dpem::problems {
 
@@ -13,7 +13,7 @@ struct SupercapacitorConfig {
   models::SupercapacitorParameters cell;  // the models' default: a Maxwell BCAP3000 cell
   int cells_in_series = 1;
   int strings_in_parallel = 1;
-  void Declare(ParameterSet& set, const std::string& table);
+  void Declare(base::ParameterSet& set, const std::string& table);
   // The module. Throws ConfigError naming the key when the parameters are inconsistent.
   models::Supercapacitor Make() const;
 

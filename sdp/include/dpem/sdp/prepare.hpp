@@ -40,7 +40,7 @@ struct PreparedSdp {
 
 // Trains on the cycles (TrainSdp) and wraps the policy as a controller named "sdp". Supports the
 // parallel HEV; any other problem gives an error. Throws std::invalid_argument,
-// problems::ConfigError or std::length_error for bad options, as TrainSdp does.
+// base::ConfigError or std::length_error for bad options, as TrainSdp does.
 PreparedSdp PrepareSdpController(const problems::PowertrainProblem& problem,
                                  const std::vector<models::Cycle>& training_cycles,
                                  const SdpTrainOptions& options = {},

@@ -79,7 +79,7 @@ SdpProblem BuildSdpProblem(dp::Problem stages, DriverModel driver, const SdpSett
                            double default_soc_value, double default_soc_target);
 
 // The parallel HEV (ParallelHevProblem::BuildStages at the driver states' mean conditions), with
-// the defaults from its accounting and SOC settings. Also throws problems::ConfigError.
+// the defaults from its accounting and SOC settings. Also throws base::ConfigError.
 SdpProblem BuildSdpProblem(const problems::ParallelHevProblem& problem, DriverModel driver,
                            const SdpSettings& settings);
 

@@ -68,7 +68,7 @@ struct SdpResult {
 DriverSamples CycleSamples(const problems::ParallelHevProblem& problem, const models::Cycle& cycle);
 
 // Trains the parallel HEV's SDP policy on the cycles. Throws std::invalid_argument,
-// problems::ConfigError or std::length_error for bad input (an exception means the call failed);
+// base::ConfigError or std::length_error for bad input (an exception means the call failed);
 // the solver's outcome is result.solution.status.
 SdpResult TrainSdp(const problems::ParallelHevProblem& problem,
                    const std::vector<models::Cycle>& training_cycles,

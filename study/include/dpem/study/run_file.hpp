@@ -12,9 +12,9 @@
 #include <memory>
 #include <string>
 
+#include "dpem/base/parameter_set.hpp"
 #include "dpem/controllers/registry.hpp"
 #include "dpem/dp/options.hpp"
-#include "dpem/problems/parameter_set.hpp"
 #include "dpem/problems/powertrain_problem.hpp"
 #include "dpem/study/assemble.hpp"
 #include "dpem/study/sdp_request.hpp"
@@ -48,8 +48,8 @@ struct RunValues {
 };
 
 // The whole file's parameters bound to the values, the problem and (for compare) the settings.
-problems::ParameterSet RunParameters(RunValues& values, problems::PowertrainProblem& problem,
-                                     controllers::ControllerSettings* settings);
+base::ParameterSet RunParameters(RunValues& values, problems::PowertrainProblem& problem,
+                                 controllers::ControllerSettings* settings);
 
 // A run file read: the problem with its parameters, the values, the controllers' settings.
 struct RunFile {

@@ -3,9 +3,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "dpem/problems/parameter_set.hpp"
+#include "dpem/base/parameter_set.hpp"
 
-namespace pr = dpem::problems;
+namespace base = dpem::base;
 
 namespace {
 
@@ -18,8 +18,8 @@ struct Params {
   std::vector<double> ratios = {13.0, 8.2};
 };
 
-pr::ParameterSet Declare(Params& p) {
-  pr::ParameterSet s;
+base::ParameterSet Declare(Params& p) {
+  base::ParameterSet s;
   s.Section("vehicle", "The vehicle body.");
   s.Number("vehicle.mass", &p.mass, 100.0, 1e5, "kg", "Test mass");
   s.Integer("gearbox.gears", &p.gears, 1, 12, "Number of gears");
@@ -32,10 +32,10 @@ pr::ParameterSet Declare(Params& p) {
 
 std::string LoadError(const std::string& toml) {
   Params p;
-  pr::ParameterSet s = Declare(p);
+  base::ParameterSet s = Declare(p);
   try {
     s.LoadString(toml, "car.toml", "/configs");
-  } catch (const pr::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -45,7 +45,7 @@ std::string LoadError(const std::string& toml) {
 
 TEST(ParameterSet, LoadsEveryKind) {
   Params p;
-  pr::ParameterSet s = Declare(p);
+  base::ParameterSet s = Declare(p);
   s.LoadString(
       "[vehicle]\nmass = 1200\n[gearbox]\ngears = 6\nratios = [10.0, 6, 4.5]\n"
       "[engine]\nstart_stop = false\nmodel = \"map\"\nmap = \"maps/fuel.csv\"\n",
@@ -60,7 +60,7 @@ TEST(ParameterSet, LoadsEveryKind) {
 
 TEST(ParameterSet, DottedKeysAndDataPrefix) {
   Params p;
-  pr::ParameterSet s = Declare(p);
+  base::ParameterSet s = Declare(p);
   s.LoadString("vehicle.mass = 999.5\nengine.map = \"data:components/x.csv\"\n", "x.toml", "/c");
   EXPECT_EQ(p.mass, 999.5);
   EXPECT_EQ(p.map, "data:components/x.csv");  // resolved against the data directory when used
@@ -94,11 +94,11 @@ TEST(ParameterSet, ErrorsNameFileLineKeyAndRange) {
 
 TEST(ParameterSet, MissingFileIsNamed) {
   Params p;
-  pr::ParameterSet s = Declare(p);
+  base::ParameterSet s = Declare(p);
   try {
     s.LoadFile("/nonexistent/car.toml");
     FAIL();
-  } catch (const pr::ConfigError& e) {
+  } catch (const base::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/car.toml"), std::string::npos);
   }
 }
@@ -112,7 +112,7 @@ TEST(ParameterSet, WrittenTomlReadsBackToTheSameValues) {
   Params copy;
   copy.mass = 1.0;
   copy.ratios.clear();
-  pr::ParameterSet s = Declare(copy);
+  base::ParameterSet s = Declare(copy);
   s.LoadString(toml, "written.toml", "/x");
   EXPECT_EQ(copy.mass, original.mass);
   EXPECT_EQ(copy.ratios, original.ratios);
@@ -124,9 +124,9 @@ TEST(ParameterSet, WrittenTomlReadsBackToTheSameValues) {
 
 TEST(ParameterSet, ValidateChecksValuesSetInCode) {
   Params p;
-  pr::ParameterSet s = Declare(p);
+  base::ParameterSet s = Declare(p);
   p.gears = 0;
-  EXPECT_THROW(s.Validate(), pr::ConfigError);
+  EXPECT_THROW(s.Validate(), base::ConfigError);
 }
 
 namespace {
@@ -134,7 +134,7 @@ namespace {
 // A table's own check (each value in range, wrong together) names the file, line and key.
 TEST(ParameterSet, ATablesCheckNamesTheFileLineAndKeyOfWhatItRefuses) {
   Params p;
-  pr::ParameterSet s = Declare(p);
+  base::ParameterSet s = Declare(p);
   s.Check("gearbox", [&p] {
     for (std::size_t i = 1; i < p.ratios.size(); ++i) {
       if (p.ratios[i] >= p.ratios[i - 1]) {
@@ -147,7 +147,7 @@ TEST(ParameterSet, ATablesCheckNamesTheFileLineAndKeyOfWhatItRefuses) {
   const auto error = [&s](const std::string& toml) -> std::string {
     try {
       s.LoadString(toml, "car.toml");
-    } catch (const pr::ConfigError& e) {
+    } catch (const base::ConfigError& e) {
       return e.what();
     }
     return "";

@@ -1,4 +1,4 @@
-#include "dpem/problems/parameter_set.hpp"
+#include "dpem/base/parameter_set.hpp"
 
 #include <toml++/toml.h>
 
@@ -9,11 +9,9 @@
 #include <map>
 #include <sstream>
 
-#include "dpem/models/data_directory.hpp"
-#include "dpem/models/data_error.hpp"
-#include "dpem/models/input_file.hpp"
+#include "dpem/base/input_file.hpp"
 
-namespace dpem::problems {
+namespace dpem::base {
 
 namespace {
 
@@ -266,8 +264,8 @@ void ParameterSet::Validate() const {
 void ParameterSet::LoadFile(const std::filesystem::path& file) {
   std::string text;
   try {
-    text = models::ReadInputFile(file);
-  } catch (const models::DataError& e) {
+    text = ReadInputFile(file);
+  } catch (const InputFileError& e) {
     throw ConfigError(std::string(e.what()) + " (the configuration file)");
   }
   LoadString(text, file.string(), file.parent_path());
@@ -276,8 +274,8 @@ void ParameterSet::LoadFile(const std::filesystem::path& file) {
 std::string ParameterSet::PeekText(const std::filesystem::path& file, const std::string& key) {
   std::string text;
   try {
-    text = models::ReadInputFile(file);
-  } catch (const models::DataError& e) {
+    text = ReadInputFile(file);
+  } catch (const InputFileError& e) {
     throw ConfigError(std::string(e.what()) + " (the configuration file)");
   }
   toml::table root;
@@ -534,12 +532,4 @@ std::string ParameterSet::ToToml() const {
   return out.str();
 }
 
-std::filesystem::path ParameterSet::Resolve(const std::string& value,
-                                            const std::filesystem::path& base_dir) {
-  if (value.rfind("data:", 0) == 0) return models::DataDirectory() / value.substr(5);
-  std::filesystem::path p(value);
-  if (p.is_relative() && !base_dir.empty()) return base_dir / p;
-  return p;
-}
-
-}  // namespace dpem::problems
+}  // namespace dpem::base

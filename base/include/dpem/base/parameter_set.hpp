@@ -1,6 +1,8 @@
-// A problem's parameters, declared once and used both ways: read from a TOML file (every key
-// known, every value in its range, errors naming file, line, key and the allowed range) and written
-// back as an editable TOML file (`dpem info`).
+// Parameters with their ranges, units and docs (a problem's, a controller's, the DP solver's, a
+// run file's), declared once and used both ways: read from a TOML file (every key known, every
+// value in its range, errors naming file, line, key and the allowed range) and written back as an
+// editable TOML file (`dpem info`). In base/ so that every layer may declare its own; a Path value
+// is kept as given ("data:" included) for the layer that knows the data directory to resolve.
 #pragma once
 
 #include <filesystem>
@@ -11,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace dpem::problems {
+namespace dpem::base {
 
 class ConfigError : public std::runtime_error {
  public:
@@ -74,10 +76,6 @@ class ParameterSet {
   // non-finite number is null (JSON has no infinity).
   nlohmann::json ToJson(const std::string& table = "") const;
 
-  // The file a Path value names: "data:" prefix, absolute, or relative to base_dir.
-  static std::filesystem::path Resolve(const std::string& value,
-                                       const std::filesystem::path& base_dir = {});
-
  private:
   enum class Kind {
     kNumber,
@@ -124,4 +122,4 @@ class ParameterSet {
   std::vector<TableCheck> checks_;
 };
 
-}  // namespace dpem::problems
+}  // namespace dpem::base
