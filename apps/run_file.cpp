@@ -19,10 +19,10 @@ int RunSdpFile(const RunFlags& f, const RunFile& file) {
   SdpFlags s;
   s.run_file = f.file;
   s.problem = v.problem;
-  s.request = v.sdp;
-  s.request.cycle = !f.cycle.empty() ? f.cycle : v.sdp_evaluate ? file.problem->CycleFor("") : "";
-  s.request.grids.state_points = f.state_points >= 0 ? f.state_points : v.state_points;
-  s.request.grids.input_points = f.input_points >= 0 ? f.input_points : v.input_points;
+  s.request = study::SdpRequestOf(file);
+  if (!f.cycle.empty()) s.request.cycle = f.cycle;
+  if (f.state_points >= 0) s.request.grids.state_points = f.state_points;
+  if (f.input_points >= 0) s.request.grids.input_points = f.input_points;
   if (f.threads >= 0) s.request.threads = f.threads;
   s.out = f.out;
   s.quiet = f.quiet;

@@ -12,13 +12,13 @@
 
 #include "dpem/problems/output.hpp"
 #include "dpem/sdp/output.hpp"
+#include "dpem/study/run_file.hpp"
 #include "dpem/study/sdp_run.hpp"
 #include "interrupt.hpp"
 #include "memory_budget.hpp"
 #include "output_files.hpp"
 #include "report.hpp"
 #include "result_folder.hpp"
-#include "run_file.hpp"
 #endif
 
 namespace dpem::cli {
@@ -160,15 +160,7 @@ int RunSdp(const SdpFlags& f) {
     }
   }
   if (out && result.policy) {
-    RunValues values;
-    values.command = "sdp";
-    values.state_points = f.request.grids.state_points;
-    values.input_points = f.request.grids.input_points;
-    values.sdp = f.request;
-    values.sdp_evaluate = !f.request.cycle.empty();
-    const std::string cycle = values.sdp_evaluate ? f.request.cycle : problem->CycleFor("");
-    out->Write("run.toml",
-               ResolvedRunToml(values, *problem, cycle, problem->DefaultOptions(), nullptr));
+    out->Write("run.toml", study::ResolvedSdpRunToml(f.request, *problem));
     try {
       sdp::WriteSdpFiles(out->staging(), result, run.statistics_extra);
     } catch (const std::exception& e) {

@@ -227,4 +227,23 @@ std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& probl
   return "# The resolved run: `dpem run THIS_FILE` reproduces it.\n" + s.ToToml();
 }
 
+SdpRequest SdpRequestOf(const RunFile& file) {
+  const RunValues& v = file.values;
+  SdpRequest r = v.sdp;
+  r.cycle = v.sdp_evaluate ? file.problem->CycleFor("") : "";
+  r.grids = {v.state_points, v.input_points};
+  return r;
+}
+
+std::string ResolvedSdpRunToml(const SdpRequest& request, problems::PowertrainProblem& problem) {
+  RunValues values;
+  values.command = "sdp";
+  values.state_points = request.grids.state_points;
+  values.input_points = request.grids.input_points;
+  values.sdp = request;
+  values.sdp_evaluate = !request.cycle.empty();
+  const std::string cycle = values.sdp_evaluate ? request.cycle : problem.CycleFor("");
+  return ResolvedRunToml(values, problem, cycle, problem.DefaultOptions(), nullptr);
+}
+
 }  // namespace dpem::study

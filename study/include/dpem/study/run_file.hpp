@@ -71,4 +71,10 @@ std::string ResolvedRunToml(RunValues values, problems::PowertrainProblem& probl
                             const std::string& cycle, const dp::Options& options,
                             controllers::ControllerSettings* settings);
 
+// An sdp run file's request: [sdp], [grid]'s grids, and `cycle` when [sdp] evaluate.
+SdpRequest SdpRequestOf(const RunFile& file);
+// The resolved run file of a stochastic DP: the request's grids in [grid], the rest in [sdp], the
+// cycle its policy ran on (if any) as `cycle`.
+std::string ResolvedSdpRunToml(const SdpRequest& request, problems::PowertrainProblem& problem);
+
 }  // namespace dpem::study
