@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dpem/base/input_file.hpp"
+#include "dpem/base/json_number.hpp"
 
 namespace dpem::base {
 
@@ -227,7 +228,7 @@ nlohmann::json ParameterSet::ToJson(const std::string& table) const {
     switch (e.kind) {
       case Kind::kNumber: {
         const double v = *static_cast<const double*>(e.target);
-        j[name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+        j[name] = JsonNumber(v);
         break;
       }
       case Kind::kInteger:
@@ -245,7 +246,7 @@ nlohmann::json ParameterSet::ToJson(const std::string& table) const {
       case Kind::kNumberList: {
         nlohmann::json list = nlohmann::json::array();
         for (double v : *static_cast<const std::vector<double>*>(e.target)) {
-          list.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
+          list.push_back(JsonNumber(v));
         }
         j[name] = list;
         break;

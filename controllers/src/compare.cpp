@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "dpem/base/json_number.hpp"
 #include "dpem/version.hpp"
 
 namespace dpem::controllers {
@@ -12,8 +13,6 @@ namespace dpem::controllers {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 std::string Cell(const char* format, double v, int width) {
   char buffer[64];
@@ -68,7 +67,7 @@ nlohmann::json ComparedController::ToJson() const {
   nlohmann::json j = summary.ToJson();
   j["name"] = name;
   j["description"] = description;
-  j["gap_to_dp_percent"] = Number(gap_to_dp_percent);
+  j["gap_to_dp_percent"] = base::JsonNumber(gap_to_dp_percent);
   j["setup_time_s"] = setup_seconds;
   j["run_time_s"] = run_seconds;
   j["note"] = note;
@@ -99,10 +98,10 @@ nlohmann::json Comparison::ToJson() const {
           {"cycle", cycle},
           {"distance_km", distance_km},
           {"soc_valuation", soc_valuation},
-          {"soc_value_kg_per_soc", Number(soc_value_kg_per_soc)},
-          {"soc_correction_efficiency", Number(soc_correction_efficiency)},
+          {"soc_value_kg_per_soc", base::JsonNumber(soc_value_kg_per_soc)},
+          {"soc_correction_efficiency", base::JsonNumber(soc_correction_efficiency)},
           {"store", store.empty() ? nlohmann::json() : nlohmann::json(store)},
-          {"store_value_per_unit", Number(store_value_per_unit)},
+          {"store_value_per_unit", base::JsonNumber(store_value_per_unit)},
           {"controllers", list}};
 }
 

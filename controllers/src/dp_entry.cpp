@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "detail/entry_helpers.hpp"
+#include "dpem/base/json_number.hpp"
 #include "dpem/controllers/soc_value.hpp"
 #include "dpem/dp/solver.hpp"
 
@@ -11,7 +12,6 @@ namespace dpem::controllers {
 namespace {
 
 using detail::Format;
-using detail::Number;
 
 PreparedController PrepareDp(const ControllerContext& c) {
   PreparedController p;
@@ -29,7 +29,7 @@ PreparedController PrepareDp(const ControllerContext& c) {
                {"forward", dp::ToString(o.forward)},
                {"threads", st.num_threads},
                {"backward_time_s", st.backward_seconds},
-               {"cost_to_go_initial", Number(solution->cost_to_go_initial)}};
+               {"cost_to_go_initial", base::JsonNumber(solution->cost_to_go_initial)}};
   if (!solution->ok()) {
     p.status = solution->status;
     p.message = solution->message;
@@ -43,8 +43,8 @@ PreparedController PrepareDp(const ControllerContext& c) {
     p.soc_value = MarginalSocValue(*c.dp_problem, *solution, c.plant.soc_state);
     const double s =
         p.soc_value * c.plant.fuel_lower_heating_value / c.plant.battery_energy_per_soc;
-    p.details["soc_value_kg_per_soc"] = Number(p.soc_value);
-    p.details["marginal_equivalence_factor"] = Number(s);
+    p.details["soc_value_kg_per_soc"] = base::JsonNumber(p.soc_value);
+    p.details["marginal_equivalence_factor"] = base::JsonNumber(s);
     p.note += Format("; marginal value of SOC: s = %.4f", s);
   } else if (store >= 0) {
     // Another store (a flywheel's speed, a capacitor's voltage): the slope over 1 % of its grid
@@ -52,7 +52,7 @@ PreparedController PrepareDp(const ControllerContext& c) {
     const dp::Axis& axis = c.dp_problem->grid.axis(store);
     p.soc_value = MarginalSocValue(*c.dp_problem, *solution, store, 0.01 * (axis.hi() - axis.lo()));
     const std::string name = c.dp_problem->grid.names()[static_cast<std::size_t>(store)];
-    p.details["store_value_per_unit"] = Number(p.soc_value);
+    p.details["store_value_per_unit"] = base::JsonNumber(p.soc_value);
     p.note += "; marginal value of " + name + Format(": %.4g per unit", p.soc_value);
   }
   p.keep_alive = solution;

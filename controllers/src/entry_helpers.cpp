@@ -17,8 +17,6 @@ std::string Format(const char* format, double a, double b) {
   return buffer;
 }
 
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 void AppendSignal(dp::Trajectory& t, const std::string& name, const std::vector<double>& values) {
   const Eigen::Index n = t.signals.rows();
   t.signals.conservativeResize(n, t.signals.cols() + 1);
@@ -37,8 +35,8 @@ nlohmann::json ShootingJson(const ShootingResult& r) {
   for (const ShootingIteration& it : r.iterations) {
     iterations.push_back({{"factor", it.factor},
                           {"completed", it.completed},
-                          {"final_soc", Number(it.final_soc)},
-                          {"cost", Number(it.cost)}});
+                          {"final_soc", base::JsonNumber(it.final_soc)},
+                          {"cost", base::JsonNumber(it.cost)}});
   }
   return {{"converged", r.converged},
           {"factor", r.factor},

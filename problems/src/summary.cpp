@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dpem/base/json_number.hpp"
 #include "dpem/problems/signals.hpp"
 #include "dpem/version.hpp"
 
@@ -13,8 +14,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // JSON has no NaN: missing figures are written as null.
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 double SumTimesStep(const dp::Trajectory& t, const char* signal, double h) {
   const int s = t.SignalIndex(signal);
   if (s < 0) return 0.0;
@@ -139,7 +138,7 @@ Summary SummarizeSolution(const PowertrainProblem& problem, const models::Cycle&
                {"boundary", dp::ToString(o.boundary)},
                {"interpolation", dp::ToString(o.interpolation)},
                {"forward", dp::ToString(o.forward)},
-               {"infeasible_cost", Number(o.infeasible_cost)},
+               {"infeasible_cost", base::JsonNumber(o.infeasible_cost)},
                {"threads", st.num_threads},
                {"stages", dp_problem.num_stages},
                {"step_s", dp_problem.h}};
@@ -178,25 +177,25 @@ nlohmann::json Summary::ToJson() const {
   j["problem"] = problem;
   j["cycle"] = cycle;
   j["controller"] = controller;
-  j["distance_km"] = Number(distance_km);
-  j["fuel_kg"] = Number(fuel_kg);
-  j["fuel_l_per_100km"] = Number(fuel_l_per_100km);
-  j["initial_soc"] = Number(initial_soc);
-  j["final_soc"] = Number(final_soc);
+  j["distance_km"] = base::JsonNumber(distance_km);
+  j["fuel_kg"] = base::JsonNumber(fuel_kg);
+  j["fuel_l_per_100km"] = base::JsonNumber(fuel_l_per_100km);
+  j["initial_soc"] = base::JsonNumber(initial_soc);
+  j["final_soc"] = base::JsonNumber(final_soc);
   nlohmann::json state = nlohmann::json::object();
-  for (const auto& [name, value] : final_state) state[name] = Number(value);
+  for (const auto& [name, value] : final_state) state[name] = base::JsonNumber(value);
   j["final_state"] = state;
   j["final_state_in_box"] = final_state_in_box;
-  j["soc_corrected_fuel_kg"] = Number(soc_corrected_fuel_kg);
-  j["soc_corrected_fuel_l_per_100km"] = Number(soc_corrected_fuel_l_per_100km);
+  j["soc_corrected_fuel_kg"] = base::JsonNumber(soc_corrected_fuel_kg);
+  j["soc_corrected_fuel_l_per_100km"] = base::JsonNumber(soc_corrected_fuel_l_per_100km);
   j["soc_correction_efficiency"] = soc_correction_efficiency;
-  j["electric_energy_kj"] = Number(electric_energy_kj);
+  j["electric_energy_kj"] = base::JsonNumber(electric_energy_kj);
   j["engine_starts"] = engine_starts;
-  j["cost"] = Number(cost);
-  j["corrected_cost"] = Number(corrected_cost);
+  j["cost"] = base::JsonNumber(cost);
+  j["corrected_cost"] = base::JsonNumber(corrected_cost);
   if (!figures.empty()) {
     nlohmann::json f = nlohmann::json::object();
-    for (const Figure& figure : figures) f[figure.name] = Number(figure.value);
+    for (const Figure& figure : figures) f[figure.name] = base::JsonNumber(figure.value);
     j["figures"] = f;
   }
   j["solve_time_s"] = solve_time_s;

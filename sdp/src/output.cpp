@@ -5,17 +5,12 @@
 #include <stdexcept>
 
 #include "dpem/base/atomic_file.hpp"
+#include "dpem/base/json_number.hpp"
 #include "dpem/problems/output.hpp"
 #include "dpem/problems/summary.hpp"
 #include "dpem/version.hpp"
 
 namespace dpem::sdp {
-
-namespace {
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-}  // namespace
 
 std::string PolicyCsv(const SdpPolicy& p) {
   std::ostringstream out;
@@ -73,13 +68,13 @@ nlohmann::json HistoryJson(const MdpSolution& solution) {
   nlohmann::json h = nlohmann::json::array();
   for (const IterationRecord& r : solution.history) {
     nlohmann::json j = {{"iteration", r.iteration},
-                        {"change", Number(r.change)},
-                        {"lower", Number(r.lower)},
-                        {"upper", Number(r.upper)},
+                        {"change", base::JsonNumber(r.change)},
+                        {"lower", base::JsonNumber(r.lower)},
+                        {"upper", base::JsonNumber(r.upper)},
                         {"seconds", r.seconds}};
     if (r.policy_changes >= 0) j["policy_changes"] = r.policy_changes;
     if (r.linear_iterations > 0) {
-      j["linear_residual"] = Number(r.linear_residual);
+      j["linear_residual"] = base::JsonNumber(r.linear_residual);
       j["linear_iterations"] = r.linear_iterations;
       j["factor_nonzeros"] = r.factor_nonzeros;
       j["linear_seconds"] = r.linear_seconds;
@@ -116,18 +111,20 @@ nlohmann::json StatisticsJson(const SdpResult& r) {
   j["actions"] = r.num_actions;
   j["stalled_states"] = r.stalled_states;
   j["infeasible_driver_states"] = r.infeasible_driver_states;
-  j["average_cost"] = Number(r.solution.average_cost);
+  j["average_cost"] = base::JsonNumber(r.solution.average_cost);
   j["iterations"] = r.solution.iterations;
   j["history"] = HistoryJson(r.solution);
   j["build_time_s"] = r.build_seconds;
   j["solve_time_s"] = r.solve_seconds;
   j["mdp_bytes"] = r.mdp_bytes;
   j["threads"] = r.solution.num_threads;
-  j["settings"] = {
-      {"soc_target", Number(st.soc_target)},  {"soc_value_kg_per_soc", Number(st.soc_value)},
-      {"soc_quadratic_kg", st.soc_quadratic}, {"infeasible_cost_kg", st.infeasible_cost},
-      {"tolerance", o.solver.tolerance},      {"linear_solver", ToString(o.solver.linear_solver)},
-      {"backend", ToString(o.solver.backend)}};
+  j["settings"] = {{"soc_target", base::JsonNumber(st.soc_target)},
+                   {"soc_value_kg_per_soc", base::JsonNumber(st.soc_value)},
+                   {"soc_quadratic_kg", st.soc_quadratic},
+                   {"infeasible_cost_kg", st.infeasible_cost},
+                   {"tolerance", o.solver.tolerance},
+                   {"linear_solver", ToString(o.solver.linear_solver)},
+                   {"backend", ToString(o.solver.backend)}};
   return j;
 }
 

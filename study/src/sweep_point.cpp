@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "dpem/base/atomic_file.hpp"
+#include "dpem/base/json_number.hpp"
 #include "dpem/controllers/compare.hpp"
 #include "dpem/dp/solver.hpp"
 #include "dpem/problems/output.hpp"
@@ -26,14 +27,11 @@ nlohmann::json JsonOfLiteral(const std::string& literal) {
   const toml::table t = toml::parse("v = " + literal);
   const toml::node& v = *t.get("v");
   if (auto i = v.value_exact<int64_t>()) return *i;
-  if (auto d = v.value_exact<double>()) return std::isfinite(*d) ? nlohmann::json(*d) : nullptr;
+  if (auto d = v.value_exact<double>()) return base::JsonNumber(*d);
   if (auto b = v.value_exact<bool>()) return *b;
   if (auto s = v.value_exact<std::string>()) return *s;
   return literal;
 }
-
-// NaN and infinities as null, as summary.json writes them.
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
 double Elapsed(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -44,14 +42,14 @@ void SetFigures(const problems::Summary& s, nlohmann::json* row) {
   nlohmann::json& r = *row;
   r["status"] = s.StatusName();
   r["message"] = s.message;
-  r["fuel_kg"] = Number(s.fuel_kg);
-  r["fuel_l_per_100km"] = Number(s.fuel_l_per_100km);
-  r["soc_corrected_fuel_kg"] = Number(s.soc_corrected_fuel_kg);
-  r["soc_corrected_fuel_l_per_100km"] = Number(s.soc_corrected_fuel_l_per_100km);
+  r["fuel_kg"] = base::JsonNumber(s.fuel_kg);
+  r["fuel_l_per_100km"] = base::JsonNumber(s.fuel_l_per_100km);
+  r["soc_corrected_fuel_kg"] = base::JsonNumber(s.soc_corrected_fuel_kg);
+  r["soc_corrected_fuel_l_per_100km"] = base::JsonNumber(s.soc_corrected_fuel_l_per_100km);
   nlohmann::json final_state = nlohmann::json::object();
-  for (const auto& [name, value] : s.final_state) final_state[name] = Number(value);
+  for (const auto& [name, value] : s.final_state) final_state[name] = base::JsonNumber(value);
   r["final_state"] = final_state;
-  r["cost"] = Number(s.cost);
+  r["cost"] = base::JsonNumber(s.cost);
 }
 
 // [run] command = "compare": DP's figures as a solve's, and each controller's under
@@ -76,10 +74,11 @@ void Compared(RunFile& run, const models::Cycle& cycle, const dp::Problem& dp_pr
     }
     controllers[c.name] = {
         {"status", c.summary.StatusName()},
-        {"soc_corrected_fuel_kg", Number(c.summary.soc_corrected_fuel_kg)},
-        {"soc_corrected_fuel_l_per_100km", Number(c.summary.soc_corrected_fuel_l_per_100km)},
-        {"corrected_cost", Number(c.summary.corrected_cost)},
-        {"gap_to_dp_percent", Number(c.gap_to_dp_percent)}};
+        {"soc_corrected_fuel_kg", base::JsonNumber(c.summary.soc_corrected_fuel_kg)},
+        {"soc_corrected_fuel_l_per_100km",
+         base::JsonNumber(c.summary.soc_corrected_fuel_l_per_100km)},
+        {"corrected_cost", base::JsonNumber(c.summary.corrected_cost)},
+        {"gap_to_dp_percent", base::JsonNumber(c.gap_to_dp_percent)}};
   }
   (*row)["controllers"] = controllers;
 }

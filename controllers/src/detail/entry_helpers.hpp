@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dpem/base/json_number.hpp"
 #include "dpem/controllers/registry.hpp"
 #include "dpem/controllers/shooting.hpp"
 
@@ -15,8 +16,6 @@ namespace dpem::controllers::detail {
 double SecondsSince(std::chrono::steady_clock::time_point since);
 // snprintf of one or two numbers.
 std::string Format(const char* format, double a, double b = 0.0);
-// JSON has no NaN or infinity: those are null.
-nlohmann::json Number(double v);
 
 // Appends a per-stage column to the trajectory's signals (values of the stages; NaN-padded).
 void AppendSignal(dp::Trajectory& t, const std::string& name, const std::vector<double>& values);
