@@ -23,8 +23,9 @@ namespace {
 // The request's spellings as the solver's options (CLI11 and the run file have checked them).
 sdp::SdpTrainOptions SdpTrainOptionsOf(const SdpRequest& r) {
   sdp::SdpTrainOptions o;
-  o.driver.feature =
-      r.feature == "power" ? sdp::DriverFeature::kWheelPower : sdp::DriverFeature::kAcceleration;
+  o.driver.feature = r.feature == "power" || r.feature == "wheel_power"
+                         ? sdp::DriverFeature::kWheelPower
+                         : sdp::DriverFeature::kAcceleration;
   o.driver.speed_step = r.speed_step;
   o.driver.acceleration_step = r.acceleration_step;
   o.driver.power_step = r.power_step;
@@ -35,7 +36,8 @@ sdp::SdpTrainOptions SdpTrainOptionsOf(const SdpRequest& r) {
   if (r.soc_value >= 0.0) o.problem.soc_value = r.soc_value;
   o.problem.soc_quadratic = r.soc_quadratic;
   o.soc_value_from_dp = r.soc_value_from_dp;
-  o.method = r.method == "vi" ? sdp::SdpMethod::kValueIteration : sdp::SdpMethod::kPolicyIteration;
+  o.method = r.method == "vi" || r.method == "value_iteration" ? sdp::SdpMethod::kValueIteration
+                                                               : sdp::SdpMethod::kPolicyIteration;
   sdp::ParseLinearSolver(r.linear_solver, &o.solver.linear_solver);
   o.solver.backend = r.backend == "graphblas" ? sdp::ValueIterationBackend::kGraphBlas
                                               : sdp::ValueIterationBackend::kNative;

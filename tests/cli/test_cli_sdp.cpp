@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -75,6 +76,28 @@ TEST_F(CliSdp, ValueIterationOnGraphBlasAndTheAverageCost) {
       Dpem(std::string("sdp parallel --train-cycles ece15 --criterion average ") + kSmall);
   ASSERT_EQ(avg.exit_code, 0) << avg.out;
   EXPECT_NE(avg.out.find("average cost"), std::string::npos) << avg.out;
+}
+
+TEST_F(CliSdp, EverySpellingTheSdpWritesIsReadBack) {
+  // dpem::sdp's names of its enums, as statistics.json writes them (driver.feature, criterion)
+  // and as its ToString gives them: accepted by the command line, with the result of the short
+  // spellings.
+  const std::string base = std::string("sdp parallel --train-cycles ece15 ") + kSmall + " -q";
+  ASSERT_EQ(Dpem(base + " --feature power --out " + (dir_ / "short").string()).exit_code, 0);
+  std::ifstream in(dir_ / "short" / "statistics.json");
+  const nlohmann::json written = nlohmann::json::parse(in);
+  const std::string feature = written["driver"]["feature"];
+  EXPECT_EQ(feature, "wheel_power");
+  const SdpRun back = Dpem(base + " --feature " + feature + " --criterion " +
+                           written["criterion"].get<std::string>() +
+                           " --method policy_iteration --out " + (dir_ / "long").string());
+  ASSERT_EQ(back.exit_code, 0) << back.out;
+  std::ifstream policy_short(dir_ / "short" / "policy.csv"),
+      policy_long(dir_ / "long" / "policy.csv");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(policy_short), {}),
+            std::string(std::istreambuf_iterator<char>(policy_long), {}));
+  const SdpRun vi = Dpem(base + " --method value_iteration --tolerance 1e-6");
+  EXPECT_EQ(vi.exit_code, 0) << vi.out;
 }
 
 TEST_F(CliSdp, BadInputExitsWithTwo) {

@@ -13,13 +13,17 @@
 
 namespace dpem::study {
 
-// The spellings of the choices below, for the command line's checks and the run file's.
-inline const std::vector<std::string> kSdpMethods = {"pi", "vi"};
+// The spellings of the choices below, for the command line's checks and the run file's: the
+// short ones first, then the names dpem::sdp's ToString writes (statistics.json's
+// driver.feature "wheel_power", the method "policy_iteration"), so that what a result records
+// is read back.
+inline const std::vector<std::string> kSdpMethods = {"pi", "vi", "policy_iteration",
+                                                     "value_iteration"};
 inline const std::vector<std::string> kSdpCriteria = {"discounted", "average"};
 inline const std::vector<std::string> kSdpLinearSolvers = {"umfpack", "cholmod", "gauss-seidel",
                                                            "bicgstab", "dense"};
 inline const std::vector<std::string> kSdpBackends = {"native", "graphblas"};
-inline const std::vector<std::string> kSdpFeatures = {"acceleration", "power"};
+inline const std::vector<std::string> kSdpFeatures = {"acceleration", "power", "wheel_power"};
 inline const std::vector<std::string> kSdpModes = {"lookahead", "table"};
 
 struct SdpRequest {
