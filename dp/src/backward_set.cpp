@@ -19,6 +19,7 @@
 #include "detail/nd_shift.hpp"
 #include "detail/node_minimizer.hpp"
 #include "detail/point_evaluator.hpp"
+#include "detail/stage_rows.hpp"
 #include "detail/stage_tables.hpp"
 #include "detail/sweep_checkpoint.hpp"
 
@@ -126,7 +127,9 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
       options.distribution ? 2 * nodes * 8 + (store_tables ? problem.num_stages + 1 : 0) * own * 8
                            : (store_tables ? problem.num_stages + 1 : 2) * nodes * 8;
   f.table_bytes = PolicyTable::BytesFor(problem.num_stages, own, nu) +
-                  table_sets * (stage_bytes + nodes * 8);  // J_0 (V_0) kept
+                  table_sets * (stage_bytes + nodes * 8) +  // J_0 (V_0) kept
+                  StageTables::ExchangeBytes(problem, options) +
+                  StageRows::BytesFor(problem, options);
   if (options.boundary == Boundary::kLine) f.table_bytes += (problem.num_stages + 1) * 6 * 8;
   f.workspace_bytes = threads * (Workspace::Bytes(problem, f.states_per_block, capacity) +
                                  NdMinimizer::CellBytes(problem, options)) +

@@ -10,6 +10,7 @@
 #include "detail/line_stage.hpp"
 #include "detail/minimization_form.hpp"
 #include "detail/optimal_controllers.hpp"
+#include "detail/stage_tables.hpp"
 #include "detail/sweep_checkpoint.hpp"
 #include "dpem/dp/available_memory.hpp"
 #include "dpem/dp/distribution.hpp"
@@ -125,8 +126,8 @@ std::shared_ptr<detail::StageRows> Rows(const Problem& problem, const Solution& 
                                         std::shared_ptr<const CostToGoTables> cost_to_go,
                                         std::shared_ptr<const CostToGoTables> level_set) {
   return std::make_shared<detail::StageRows>(
-      problem.grid.num_nodes(), problem.inputs.num_combinations(), std::move(policy),
-      std::move(cost_to_go), std::move(level_set),
+      problem.num_stages, problem.grid.num_nodes(), problem.inputs.num_combinations(),
+      std::move(policy), std::move(cost_to_go), std::move(level_set),
       solution.node_slabs.empty() ? nullptr : solution.options.distribution, solution.node_slabs);
 }
 
@@ -231,7 +232,9 @@ Solution Solve(const Problem& problem, const Options& options) {
   st.table_bytes =
       back.policy->bytes() +
       table_sets * (static_cast<int64_t>(back.initial_table.size()) * 8 + rolling * 8 +
-                    (back.tables ? static_cast<int64_t>(back.tables->values.size()) * 8 : 0));
+                    (back.tables ? static_cast<int64_t>(back.tables->values.size()) * 8 : 0)) +
+      detail::StageTables::ExchangeBytes(problem, options) +
+      detail::StageRows::BytesFor(problem, options);
   if (options.distribution) {
     sol.node_slabs = dp::NodeSlabs(problem.grid.num_nodes(), options.distribution->size());
   }

@@ -9,12 +9,32 @@ namespace dpem::dp::detail {
 namespace {
 
 // A batch's rows of one table take at most this many bytes (and at least one stage).
-constexpr int64_t kBatchBytes = int64_t{4} << 20;
+constexpr int64_t kBatchBytes = int64_t{1} << 20;
 constexpr int kMostBatchStages = 64;
+
+// Stages per batch: within kBatchBytes, and at most a sixteenth of the stages per process, so
+// that a batch's rows and scratch (2 B N entries) stay below an eighth of what a process keeps of
+// the table (N / R entries a stage), and the split saves memory at every size.
+int BatchStages(int num_stages, int64_t num_nodes, int ranks) {
+  const int64_t most = std::min<int64_t>(kMostBatchStages, (num_stages + 1) / (16 * ranks));
+  return static_cast<int>(std::clamp<int64_t>(kBatchBytes / std::max<int64_t>(1, num_nodes * 8), 1,
+                                              std::max<int64_t>(1, most)));
+}
 
 }  // namespace
 
-StageRows::StageRows(int64_t num_nodes, int64_t num_combinations,
+int64_t StageRows::BytesFor(const Problem& problem, const Options& options) {
+  if (!options.distribution) return 0;
+  const int64_t nodes = problem.grid.num_nodes();
+  const int64_t rows = BatchStages(problem.num_stages, nodes, options.distribution->size()) * nodes;
+  // Each gathered table: its rows and the scratch they are gathered into.
+  if (options.forward == ForwardMode::kReoptimize) {
+    return 2 * rows * 8 * (options.boundary == Boundary::kLevelSet ? 2 : 1);
+  }
+  return 2 * rows * PolicyTable::BytesFor(1, 1, problem.inputs.num_combinations());
+}
+
+StageRows::StageRows(int num_stages, int64_t num_nodes, int64_t num_combinations,
                      std::shared_ptr<const PolicyTable> policy,
                      std::shared_ptr<const CostToGoTables> cost_to_go,
                      std::shared_ptr<const CostToGoTables> level_set,
@@ -29,8 +49,7 @@ StageRows::StageRows(int64_t num_nodes, int64_t num_combinations,
   const auto r = static_cast<std::size_t>(distribution_->rank());
   first_ = slabs_[r];
   own_ = slabs_[r + 1] - slabs_[r];
-  batch_stages_ = static_cast<int>(
-      std::clamp<int64_t>(kBatchBytes / std::max<int64_t>(1, num_nodes_ * 8), 1, kMostBatchStages));
+  batch_stages_ = BatchStages(num_stages, num_nodes_, distribution_->size());
   const auto rows = static_cast<std::size_t>(batch_stages_ * num_nodes_);
   if (policy_) policy_rows_ = PolicyTable(batch_stages_, num_nodes_, num_combinations);
   if (cost_to_go_) cost_rows_.resize(rows);

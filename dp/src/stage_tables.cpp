@@ -101,6 +101,12 @@ double* StageTables::level(int k) {
   return level_buffers_[k & 1].data();
 }
 
+int64_t StageTables::ExchangeBytes(const Problem& problem, const Options& options) {
+  if (!options.distribution) return 0;
+  const int sets = options.boundary == Boundary::kLevelSet ? 2 : 1;
+  return (sets * problem.grid.num_nodes() + kExchangeCounters * options.distribution->size()) * 8;
+}
+
 void StageTables::Exchange(int k, int64_t* counters) {
   if (distribution_ == nullptr) return;
   const auto t0 = std::chrono::steady_clock::now();

@@ -68,7 +68,7 @@ TEST(Distribution, TheSolveOfOneProcessIsKeptAndEveryNodeBelongsToOneSlab) {
 }
 
 TEST(Distribution, TheForwardRunGathersTheRowsOfManyStagesInBatches) {
-  // 150 stages: the rows of at most 64 stages are gathered at once, so the forward run crosses
+  // 150 stages: the rows of a few stages are gathered at once, so the forward run crosses
   // batches, the last one short, for the policy and for the cost-to-go and level set.
   for (auto forward : {dp::ForwardMode::kReoptimize, dp::ForwardMode::kInterpolatePolicy}) {
     for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
@@ -79,13 +79,13 @@ TEST(Distribution, TheForwardRunGathersTheRowsOfManyStagesInBatches) {
       const dp::Problem p = Line(-1, 0.5, 150);
       EXPECT_TRUE(dp::testing::ExpectDistributedBitwise(p, o, {2, 3}).ok());
       const dp::testing::DistributedRun run = dp::testing::SolveOverProcesses(p, o, 2);
-      // One gather per batch of 64 stages (3 of the 150 or 151 rows of a table), not per stage.
+      // One gather per batch, of 4 stages here ((150 + 1) / (16 x 2 processes)), not per stage:
+      // the policy of stages 0 .. 149 in 38 batches, or the J (and V) of stages 1 .. 148 that
+      // the re-optimizing run reads before its last 2 stages, enumerated exactly, in 37.
       const auto& d = static_cast<const dp::testing::SharedMemoryDistribution&>(
           *run.solutions[0].options.distribution);
       const int64_t tables = (boundary == dp::Boundary::kLevelSet ? 2 : 1);
-      // Rows of J (and V), or of the policy.
-      const int64_t forward_gathers = forward == dp::ForwardMode::kReoptimize ? 3 * tables : 3;
-      // Backward: one a stage (its tables and counters); the pairs and the memory check.
+      const int64_t forward_gathers = forward == dp::ForwardMode::kReoptimize ? 37 * tables : 38;
       EXPECT_EQ(d.collectives, 150 + 2 + forward_gathers);
     }
   }
@@ -109,8 +109,12 @@ TEST(Distribution, AProcessHoldsItsSlabAndCountsWhatItReceives) {
     // J_k of stages N-1 .. 0 (8 bytes) with the 3 counters of the 2 other processes, and the
     // forward run's policy row of every stage (3 inputs: 1 byte per node).
     EXPECT_EQ(s.statistics.exchange_bytes, stages * (others * 8 + 2 * 3 * 8) + stages * others * 1);
-    // The policy of its slab only (1 byte per node and stage); the same J tables as one process.
-    EXPECT_EQ(one.statistics.table_bytes - s.statistics.table_bytes, stages * others);
+    // The policy of its slab only (1 byte per node and stage) and the same J tables as one
+    // process, with the exchange's buffer (J of every node and 3 counters of each process) and
+    // the forward run's batch of policy rows (of one stage, for 7 stages over 3 processes, and
+    // its scratch).
+    EXPECT_EQ(one.statistics.table_bytes - s.statistics.table_bytes,
+              stages * others - (nodes + 3 * 3) * 8 - 2 * nodes);
   }
 }
 

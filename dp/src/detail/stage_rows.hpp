@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "dpem/dp/distribution.hpp"
+#include "dpem/dp/options.hpp"
+#include "dpem/dp/problem.hpp"
 #include "dpem/dp/solution.hpp"
 
 namespace dpem::dp::detail {
@@ -18,10 +20,15 @@ namespace dpem::dp::detail {
 class StageRows {
  public:
   // `node_slabs` is empty for one process; the tables may be null where the run needs none.
-  StageRows(int64_t num_nodes, int64_t num_combinations, std::shared_ptr<const PolicyTable> policy,
+  StageRows(int num_stages, int64_t num_nodes, int64_t num_combinations,
+            std::shared_ptr<const PolicyTable> policy,
             std::shared_ptr<const CostToGoTables> cost_to_go,
             std::shared_ptr<const CostToGoTables> level_set,
             std::shared_ptr<Distribution> distribution, std::vector<int64_t> node_slabs);
+
+  // What the rows of a distributed forward run under `options` take (0 for one process): the
+  // batches of the tables it reads and their scratch, for the memory estimate and statistics.
+  static int64_t BytesFor(const Problem& problem, const Options& options);
 
   bool has_level_set() const { return level_set_ != nullptr; }
   uint32_t Policy(int k, int64_t node) {

@@ -42,6 +42,8 @@ class StageTables {
   // processes. Does nothing for one process.
   static constexpr int kExchangeCounters = 3;
   void Exchange(int k, int64_t* counters);
+  // The bytes of the exchange's buffer under `options` (0 for one process).
+  static int64_t ExchangeBytes(const Problem& problem, const Options& options);
 
   // The rules of stage k on the minimum r found at a point (state x): outside the per-stage
   // bounds or the boundary lines a point is infeasible; for the level set the bounds enter V.
