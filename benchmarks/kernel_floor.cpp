@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "detail/uniform_kernel.hpp"  // dp's internal fast-path kernel
+#include "dpem/dp/simd_clones.hpp"
 #include "grid_inputs.hpp"
 
 namespace dpem::bench {
@@ -22,9 +23,9 @@ using Index = int32_t __attribute__((vector_size(16)));
 inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
 
 // One node: min over its inputs of cost + J(x_next), 4 pairs at a time.
-__attribute__((target_clones("avx2", "default"))) double NodeMinimum(
-    const double* __restrict x_next, const double* __restrict cost, int64_t count,
-    const double* __restrict table, double lo, double inverse_step, int last) {
+DPEM_SIMD_CLONES double NodeMinimum(const double* __restrict x_next, const double* __restrict cost,
+                                    int64_t count, const double* __restrict table, double lo,
+                                    double inverse_step, int last) {
   const Vec vlo = Splat(lo), vinv = Splat(inverse_step), zero = Splat(0.0);
   const Vec vmax = Splat(last - 1.0);
   Vec best = Splat(__builtin_inf());
@@ -55,10 +56,12 @@ __attribute__((target_clones("avx2", "default"))) double NodeMinimum(
 
 // One node of the inline-battery floor: the pairs' next SOC from the battery, then the bare
 // minimum of cost + J(x_next).
-__attribute__((target_clones("avx2", "default"))) double InlineBatteryNodeMinimum(
-    double soc, double ocv, double resistance, double h_over_capacity,
-    const double* __restrict power, const double* __restrict cost, int64_t count,
-    const double* __restrict table, double lo, double inverse_step, int last) {
+DPEM_SIMD_CLONES double InlineBatteryNodeMinimum(double soc, double ocv, double resistance,
+                                                 double h_over_capacity,
+                                                 const double* __restrict power,
+                                                 const double* __restrict cost, int64_t count,
+                                                 const double* __restrict table, double lo,
+                                                 double inverse_step, int last) {
   const Vec vlo = Splat(lo), vinv = Splat(inverse_step), zero = Splat(0.0);
   const Vec vmax = Splat(last - 1.0), vtop = Splat(static_cast<double>(last));
   const Vec u = Splat(ocv), u2 = Splat(ocv * ocv), four_r = Splat(4.0 * resistance);

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "dpem/dp/model.hpp"
+#include "dpem/dp/simd_clones.hpp"
 #include "grid_inputs.hpp"
 
 namespace dpem::bench {
@@ -103,7 +104,8 @@ struct FloorAxis {
   int64_t stride;
 };
 
-// The floor's vectors (GCC's vector extensions: AVX2 in the avx2 clone, SSE2 halves otherwise).
+// The floor's vectors (GCC's vector extensions: AVX2 or AVX-512VL in those clones, SSE2 halves
+// otherwise).
 using Vec = double __attribute__((vector_size(32)));
 using Mask = int64_t __attribute__((vector_size(32)));
 using Index = int32_t __attribute__((vector_size(16)));  // converts from Vec in one instruction
@@ -236,7 +238,7 @@ inline __attribute__((always_inline)) NodeFloor FloorNodeBody(
 }
 
 #define DPEM_FLOOR_NODE(NAME, C)                                                                 \
-  __attribute__((target_clones("avx2", "default"))) NodeFloor NAME(                              \
+  DPEM_SIMD_CLONES NodeFloor NAME(                                                               \
       const FloorAxis* axes, const double* x, const double* const* shift, const int32_t* offset, \
       const double* cost, int64_t nu, const double* j_next, const double* v_next) {              \
     return FloorNodeBody<C>(axes, x, shift, offset, cost, nu, j_next, v_next);                   \
@@ -310,25 +312,26 @@ double MultiStateFloorSeconds(const dp::Problem& problem, int threads) {
 
 namespace {
 
+// The model's loop, a free function (a virtual function cannot be cloned) whose pointers are
+// parameters (GCC honours __restrict on parameters, not on local pointers).
+DPEM_SIMD_CLONES void GenericPairs(double h, const double* __restrict x0,
+                                   const double* __restrict x1, const double* __restrict u0,
+                                   const double* __restrict u1, double* __restrict y0,
+                                   double* __restrict y1, double* __restrict c, int64_t n) {
+  for (int64_t i = 0; i < n; ++i) {
+    y0[i] = x0[i] + h * (0.5 * x1[i] + 0.5 * u0[i]);
+    y1[i] = x1[i] + h * (u1[i] - 0.4 * x1[i] * x0[i]);
+    const double d = x0[i] - 0.3;
+    c[i] = h * (u0[i] * u0[i] + u1[i] * u1[i] + d * d);
+  }
+}
+
 class GenericModel final : public dp::Model {
  public:
   int num_states() const override { return 2; }
   int num_inputs() const override { return 2; }
   void Evaluate(const dp::Stage& s, const dp::PairSet& p) const override {
-    const double h = s.h;
-    const double* __restrict x0 = p.x[0];
-    const double* __restrict x1 = p.x[1];
-    const double* __restrict u0 = p.u[0];
-    const double* __restrict u1 = p.u[1];
-    double* __restrict y0 = p.x_next[0];
-    double* __restrict y1 = p.x_next[1];
-    double* __restrict c = p.cost;
-    for (int64_t i = 0; i < p.size; ++i) {
-      y0[i] = x0[i] + h * (0.5 * x1[i] + 0.5 * u0[i]);
-      y1[i] = x1[i] + h * (u1[i] - 0.4 * x1[i] * x0[i]);
-      const double d = x0[i] - 0.3;
-      c[i] = h * (u0[i] * u0[i] + u1[i] * u1[i] + d * d);
-    }
+    GenericPairs(s.h, p.x[0], p.x[1], p.u[0], p.u[1], p.x_next[0], p.x_next[1], p.cost, p.size);
   }
 };
 

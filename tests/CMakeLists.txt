@@ -74,6 +74,10 @@ endfunction()
 # (Eigen only for the folders' shared precompiled header.)
 dpem_add_test_folder(base dpem::base Eigen3::Eigen)
 dpem_add_test_folder(dp dpem::dp)
+# DPEM_SIMD_CLONES must keep a * b + c unfused where the consumer's flags would fuse it.
+set_source_files_properties(dp/test_simd_clones.cpp PROPERTIES
+                            COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast>"
+                            SKIP_PRECOMPILE_HEADERS ON)
 # (Less the two slowest, 50 s at -O0 between them; the others reach every kernel.)
 dpem_add_unoptimized_kernel_tests(dp
   FILTER "-Consistency.NdFastPathEqualsTheGeneralCodeBitwise:LevelSetConvergence.*" KERNELS

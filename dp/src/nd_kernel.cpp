@@ -8,6 +8,7 @@
 
 #include "detail/multilinear.hpp"
 #include "detail/pair_rules.hpp"
+#include "dpem/dp/simd_clones.hpp"
 
 namespace dpem::dp::detail {
 
@@ -197,13 +198,13 @@ DPEM_INLINE void Dispatch(const NdKernelStage& st, const double* const* x, const
 
 }  // namespace
 
-// Compiled twice, for AVX2 and for the baseline, chosen at load time (as the 1-state kernel):
-// wider vectors for the axis passes. Without contraction (-ffp-contract=off) both clones round
-// every operation alike, so results do not depend on the clone.
-__attribute__((target_clones("avx2", "default"))) void NdKernelValues(
-    const NdKernelStage& st, const double* const* x_next, const double* cost,
-    const uint8_t* feasible, int64_t first, int64_t count, const NdKernelScratch& scratch,
-    double* values, double* levels) {
+// Compiled for AVX-512, AVX2 and the baseline, chosen at load time (DPEM_SIMD_CLONES, as the
+// 1-state kernel): wider vectors for the axis passes. No clone contracts a * b + c, so every
+// clone rounds every operation alike and results do not depend on the clone.
+DPEM_SIMD_CLONES void NdKernelValues(const NdKernelStage& st, const double* const* x_next,
+                                     const double* cost, const uint8_t* feasible, int64_t first,
+                                     int64_t count, const NdKernelScratch& scratch, double* values,
+                                     double* levels) {
   const bool level = st.level != nullptr;
   if (st.nearest) {
     if (level) {

@@ -6,6 +6,7 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #include "detail/simd_lanes.hpp"
+#include "dpem/dp/simd_clones.hpp"
 
 namespace dpem::dp::detail {
 
@@ -195,22 +196,20 @@ DPEM_LANES_INLINE LevelMinimum Level(const NdShiftKernelStage& st, double x0,
   return LevelLoop<kNearest, false>(st, k, in);
 }
 
-#define DPEM_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-
-DPEM_KERNEL_CLONES PlainMinimum PlainLinear(const NdShiftKernelStage& st, double x,
-                                            const NdShiftInputs& in) {
+DPEM_SIMD_CLONES PlainMinimum PlainLinear(const NdShiftKernelStage& st, double x,
+                                          const NdShiftInputs& in) {
   return Plain<false>(st, x, in);
 }
-DPEM_KERNEL_CLONES PlainMinimum PlainNearest(const NdShiftKernelStage& st, double x,
-                                             const NdShiftInputs& in) {
+DPEM_SIMD_CLONES PlainMinimum PlainNearest(const NdShiftKernelStage& st, double x,
+                                           const NdShiftInputs& in) {
   return Plain<true>(st, x, in);
 }
-DPEM_KERNEL_CLONES LevelMinimum LevelLinear(const NdShiftKernelStage& st, double x,
-                                            const NdShiftInputs& in) {
+DPEM_SIMD_CLONES LevelMinimum LevelLinear(const NdShiftKernelStage& st, double x,
+                                          const NdShiftInputs& in) {
   return Level<false>(st, x, in);
 }
-DPEM_KERNEL_CLONES LevelMinimum LevelNearest(const NdShiftKernelStage& st, double x,
-                                             const NdShiftInputs& in) {
+DPEM_SIMD_CLONES LevelMinimum LevelNearest(const NdShiftKernelStage& st, double x,
+                                           const NdShiftInputs& in) {
   return Level<true>(st, x, in);
 }
 

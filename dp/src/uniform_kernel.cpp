@@ -6,6 +6,7 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #include "dpem/dp/axis.hpp"
+#include "dpem/dp/simd_clones.hpp"
 
 namespace dpem::dp::detail {
 
@@ -165,14 +166,12 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
   return r;
 }
 
-#define DPEM_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-
 // One clone pair per rule variant: the template's flags become constants in each.
-#define DPEM_KERNEL(NAME, LINE, NEAREST, SHIFT)                                                   \
-  DPEM_KERNEL_CLONES UniformKernelResult NAME(const UniformKernelStage& st, double x0,            \
-                                              const double* x, const double* c, const uint8_t* f, \
-                                              int64_t n, double* v, uint8_t* d) {                 \
-    return Kernel<LINE, NEAREST, SHIFT>(st, x0, x, c, f, n, v, d);                                \
+#define DPEM_KERNEL(NAME, LINE, NEAREST, SHIFT)                                                 \
+  DPEM_SIMD_CLONES UniformKernelResult NAME(const UniformKernelStage& st, double x0,            \
+                                            const double* x, const double* c, const uint8_t* f, \
+                                            int64_t n, double* v, uint8_t* d) {                 \
+    return Kernel<LINE, NEAREST, SHIFT>(st, x0, x, c, f, n, v, d);                              \
   }
 DPEM_KERNEL(KernelPlain, false, false, false)
 DPEM_KERNEL(KernelNearest, false, true, false)

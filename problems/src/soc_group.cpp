@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "dpem/dp/simd_clones.hpp"
+
 // The vectors pass only between inlined code; the ABI note does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
@@ -38,15 +40,13 @@ inline void ScalarPair(const GroupConstants& g, double p, uint8_t combination_ok
   *feasible = static_cast<uint8_t>(combination_ok != 0 && ok);
 }
 
-// Explicit 4-wide vectors (AVX2, or two SSE2 halves in the baseline clone): the automatic
-// vectorizer unrolls this loop 8-fold for the byte stores and spills. Both branches of every
-// select are computed, each lane keeping the one the scalar code takes. Both resistances are
+// Explicit 4-wide vectors (AVX2 or AVX-512VL, or two SSE2 halves in the baseline clone): the
+// automatic vectorizer unrolls this loop 8-fold for the byte stores and spills. Both branches of
+// every select are computed, each lane keeping the one the scalar code takes. Both resistances are
 // positive (SocGroup sends the others to ScalarPair): a square root per pair and no division.
-__attribute__((target_clones("avx2", "default"))) void Group(const GroupConstants& g,
-                                                             const double* __restrict power,
-                                                             const uint8_t* __restrict ok_in,
-                                                             int64_t n, double* __restrict soc_next,
-                                                             uint8_t* __restrict feasible) {
+DPEM_SIMD_CLONES void Group(const GroupConstants& g, const double* __restrict power,
+                            const uint8_t* __restrict ok_in, int64_t n, double* __restrict soc_next,
+                            uint8_t* __restrict feasible) {
   const Vec zero = Splat(0.0);
   const Vec ocv = Splat(g.ocv), ocv_squared = Splat(g.ocv_squared);
   const Vec four_r_dis = Splat(g.four_r_dis), four_r_chg = Splat(g.four_r_chg);

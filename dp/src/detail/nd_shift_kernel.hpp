@@ -2,10 +2,10 @@
 // state on a uniform axis beside discrete ones. From a node's continuous value x, input c goes to
 // x + increment[c] along the continuous axis and to a fixed slice of the table along the discrete
 // ones (base[c]), so the pair's value is the 1-state interpolation in that slice. In explicit
-// 4-wide SIMD, compiled for AVX2 and for the baseline x86-64 and chosen at load time; lane by lane
-// it performs the arithmetic of NdKernelValues and of the minimum rules (pair_rules.hpp) in the
-// same order, so results are bitwise those of the general code whatever the instruction set. The
-// level set's lanes skip tests that others imply or that cannot fail there (see
+// 4-wide SIMD, compiled for AVX-512, AVX2 and the baseline x86-64 and chosen at load time; lane by
+// lane it performs the arithmetic of NdKernelValues and of the minimum rules (pair_rules.hpp) in
+// the same order, so results are bitwise those of the general code whatever the instruction set.
+// The level set's lanes skip tests that others imply or that cannot fail there (see
 // nd_shift_kernel.cpp): the same pairs are let in, with the same values.
 #pragma once
 

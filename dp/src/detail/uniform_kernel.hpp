@@ -1,7 +1,7 @@
 // The inner loop of the fast path (one state on a uniform axis): the value cost + J(x_next) of
-// every pair of a state, in explicit 4-wide SIMD, compiled for AVX2 and for the baseline x86-64
-// and chosen at run time, so that binaries stay portable. Lane by lane it performs exactly the
-// operations of Arrival::PairValue, so results do not depend on the instruction set.
+// every pair of a state, in explicit 4-wide SIMD, compiled for AVX-512, AVX2 and the baseline
+// x86-64 and chosen at run time, so that binaries stay portable. Lane by lane it performs exactly
+// the operations of Arrival::PairValue, so results do not depend on the instruction set.
 #pragma once
 
 #include <cstdint>
