@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "detail/backward.hpp"
+#include "detail/group_fill.hpp"
 #include "detail/input_table.hpp"
 #include "detail/line_search.hpp"
 #include "detail/nd_shift.hpp"
@@ -327,12 +328,13 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
           for (int64_t s = 0; s < count; ++s) {
             stage_points.Values(k, first + s, ws.node_values.data());
             for (int i = 0; i < dims; ++i) {
-              const double value = ws.node_values[static_cast<std::size_t>(i)];
-              ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] = value;
-              if (pair_states) {
-                std::fill_n(ws.x[static_cast<std::size_t>(i)].data() + s * nu, nu, value);
-              }
+              ws.block_states[static_cast<std::size_t>(i)][static_cast<std::size_t>(s)] =
+                  ws.node_values[static_cast<std::size_t>(i)];
             }
+          }
+          for (int i = 0; i < dims && pair_states; ++i) {
+            FillGroups(ws.block_states[static_cast<std::size_t>(i)].data(), count, nu,
+                       ws.x[static_cast<std::size_t>(i)].data());
           }
           std::fill_n(ws.feasible.data(), size, uint8_t{1});
           PairSet set = inputs.Pairs(size, count);
