@@ -6,6 +6,7 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #include "detail/simd_lanes.hpp"
+#include "dpem/dp/simd_clones.hpp"
 
 namespace dpem::dp::detail {
 
@@ -137,8 +138,8 @@ DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const
   const Vec w[4] = {u0 * u1, t[0] * u1, u0 * t[1], t[0] * t[1]};
   Mask positive[4];
   for (int c = 0; c < 4; ++c) positive[c] = w[c] > zero;
-  r.jv = CornerSum(w, positive, LoadQuads(st.j_cells, node));
-  const Vec vv = CornerSum(w, positive, LoadQuads(st.v_cells, node));
+  r.jv = CornerSum(w, positive, LoadQuads<8>(st.j_cells, node));
+  const Vec vv = CornerSum(w, positive, LoadQuads<8>(st.v_cells, node));
   r.value = g.cost + r.jv;
   r.level = kInterior ? vv : WithOffGrid(vv, outside);
   return r;
@@ -226,17 +227,15 @@ DPEM_LANES_INLINE bool AllOnGrid(const BilinearKernelStage& st, const double* x0
   return (on[0] & on[1] & on[2] & on[3]) != 0;
 }
 
-#define DPEM_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-
-DPEM_KERNEL_CLONES PlainMinimum Plain(const BilinearKernelStage& st, const double* x0,
-                                      const double* x1, const double* cost, const uint8_t* feasible,
-                                      int64_t count) {
+DPEM_SIMD_CLONES PlainMinimum Plain(const BilinearKernelStage& st, const double* x0,
+                                    const double* x1, const double* cost, const uint8_t* feasible,
+                                    int64_t count) {
   return RunPlain(st, x0, x1, cost, feasible, count);
 }
 
-DPEM_KERNEL_CLONES LevelMinimum Level(const BilinearKernelStage& st, const double* x0,
-                                      const double* x1, const double* cost, const uint8_t* feasible,
-                                      int64_t count) {
+DPEM_SIMD_CLONES LevelMinimum Level(const BilinearKernelStage& st, const double* x0,
+                                    const double* x1, const double* cost, const uint8_t* feasible,
+                                    int64_t count) {
   LevelConstants k;
   for (int i = 0; i < 2; ++i) {
     k.lo[i] = Splat(st.lo[i]);

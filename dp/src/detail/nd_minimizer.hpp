@@ -81,9 +81,7 @@ class NdMinimizer {
       }
       bilinear_stage_.stride = static_cast<int>(grid.stride(1));
       bilinear_stage_.infeasible = stage_.infeasible;
-      const auto quads = static_cast<std::size_t>(grid.num_nodes() * 4);
-      j_cells_.Resize(quads);
-      if (level_set_) v_cells_.Resize(quads);
+      cells_.Resize(static_cast<std::size_t>(grid.num_nodes() * (level_set_ ? 8 : 4)));
     }
   }
 
@@ -99,7 +97,7 @@ class NdMinimizer {
       if (a.is_discrete() || !a.is_uniform() || a.size() < 2) return 0;
     }
     const int64_t tables = options.boundary == Boundary::kLevelSet ? 2 : 1;
-    return tables * (grid.num_nodes() * 4 + 4) * 8;
+    return tables * 4 * (grid.num_nodes() + 2) * 8;
   }
 
   // Prepares for next states at stage k_next with J = `table` and, for the level set, V =
@@ -124,13 +122,12 @@ class NdMinimizer {
       }
       // Blocks of one stage share the tables: their cells are gathered once per stage and thread.
       if (table != quads_table_ || k_next != quads_stage_) {
-        j_cells_.Fill(problem_->grid, table);
-        if (level_set_) v_cells_.Fill(problem_->grid, level);
+        cells_.Fill(problem_->grid, table, level_set_ ? level : nullptr);
         quads_table_ = table;
         quads_stage_ = k_next;
       }
-      bilinear_stage_.j_cells = j_cells_.data();
-      bilinear_stage_.v_cells = level_set_ ? v_cells_.data() : nullptr;
+      bilinear_stage_.j_cells = cells_.data();
+      bilinear_stage_.v_cells = level_set_ ? cells_.data() + 4 : nullptr;
     }
     return true;
   }
@@ -180,24 +177,26 @@ class NdMinimizer {
     outside_.resize(n);
   }
 
-  // A table's cells as quads of their corners (BilinearKernelStage), 32-byte aligned.
+  // The tables' cells as quads of their corners (BilinearKernelStage): J's alone, 32-byte
+  // aligned, or J's and V's side by side in 64-byte aligned records.
   class CellQuads {
    public:
     void Resize(std::size_t n) {
-      storage_.assign(n + 4, 0.0);
+      storage_.assign(n + 8, 0.0);
       const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
-      begin_ = storage_.data() + ((32 - address % 32) % 32) / sizeof(double);
+      begin_ = storage_.data() + ((64 - address % 64) % 64) / sizeof(double);
     }
-    void Fill(const StateGrid& grid, const double* table) {
+    void Fill(const StateGrid& grid, const double* table, const double* level) {
       const int n0 = grid.axis(0).size(), n1 = grid.axis(1).size();
+      const int record = level != nullptr ? 8 : 4;
       for (int i1 = 0; i1 + 1 < n1; ++i1) {
         for (int i0 = 0; i0 + 1 < n0; ++i0) {
           const int64_t b = i0 + int64_t{i1} * n0;
-          double* q = begin_ + 4 * b;
-          q[0] = table[b];
-          q[1] = table[b + 1];
-          q[2] = table[b + n0];
-          q[3] = table[b + 1 + n0];
+          double* q = begin_ + record * b;
+          const int64_t corner[4] = {b, b + 1, b + n0, b + 1 + n0};
+          for (int c = 0; c < 4; ++c) q[c] = table[corner[c]];
+          if (level == nullptr) continue;
+          for (int c = 0; c < 4; ++c) q[4 + c] = level[corner[c]];
         }
       }
     }
@@ -214,7 +213,7 @@ class NdMinimizer {
   bool active_ = false;
   bool bilinear_ = false;
   BilinearKernelStage bilinear_stage_;
-  CellQuads j_cells_, v_cells_;
+  CellQuads cells_;
   const double* quads_table_ = nullptr;
   int quads_stage_ = -1;
   NdKernelStage stage_;

@@ -54,17 +54,18 @@ DPEM_LANES_INLINE Located LocateUniform(Vec x, double lo, double inverse_step, i
 
 DPEM_LANES_INLINE Vec Max(Vec a, Vec b) { return a < b ? b : a; }  // std::max(a, b)
 
-// The four values at each lane's `node` of a table of quads (4 doubles per node, 32-byte
-// aligned), as four vectors: column i holds each lane's value i.
+// The four values at each lane's `node` of a table of quads (a quad of 4 doubles every kRecord
+// doubles, 32-byte aligned), as four vectors: column i holds each lane's value i.
 struct Quads {
   Vec c0, c1, c2, c3;
 };
+template <int kRecord = 4>
 DPEM_LANES_INLINE Quads LoadQuads(const double* table, Index node) {
   Vec q0, q1, q2, q3;
-  __builtin_memcpy(&q0, table + 4 * int64_t{node[0]}, sizeof q0);
-  __builtin_memcpy(&q1, table + 4 * int64_t{node[1]}, sizeof q1);
-  __builtin_memcpy(&q2, table + 4 * int64_t{node[2]}, sizeof q2);
-  __builtin_memcpy(&q3, table + 4 * int64_t{node[3]}, sizeof q3);
+  __builtin_memcpy(&q0, table + kRecord * int64_t{node[0]}, sizeof q0);
+  __builtin_memcpy(&q1, table + kRecord * int64_t{node[1]}, sizeof q1);
+  __builtin_memcpy(&q2, table + kRecord * int64_t{node[2]}, sizeof q2);
+  __builtin_memcpy(&q3, table + kRecord * int64_t{node[3]}, sizeof q3);
   const Vec a = __builtin_shufflevector(q0, q1, 0, 4, 2, 6);
   const Vec b = __builtin_shufflevector(q0, q1, 1, 5, 3, 7);
   const Vec e = __builtin_shufflevector(q2, q3, 0, 4, 2, 6);
