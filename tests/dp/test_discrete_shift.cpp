@@ -60,6 +60,7 @@ class ModeShiftModel final : public dp::Model {
   bool StateShift(const dp::Stage& s, const dp::InputSet& in, const double*, const double* labels,
                   double* const* next, double* cost, uint8_t* feasible) const override {
     if (!offers || s.k % 3 == 0) return false;  // not at every stage: the two paths mix
+    if (s.k % 3 == 1 && labels[1] == declined_mode) return false;  // one combination declines
     EXPECT_TRUE(std::isnan(labels[0]));
     for (int64_t c = 0; c < in.size; ++c) {
       const Step r = At(s, in.u[0][c], in.u[1][c], labels[1], flag_ ? labels[2] : 0.0);
@@ -73,6 +74,7 @@ class ModeShiftModel final : public dp::Model {
   }
 
   bool offers = true;
+  double declined_mode = NAN;  // a mode label whose shifts are declined at k % 3 == 1
   mutable std::atomic<int64_t> evaluated_pairs{0};
 
  private:
@@ -179,6 +181,48 @@ TEST(DiscreteShift, ThreadsSharingTheStagePreparationGiveTheSameBytes) {
       fast.block_pairs = 100;
       dp::testing::ExpectBitwise(general, dp::Solve(p, fast));
     }
+  }
+}
+
+TEST(DiscreteShift, OneCombinationDecliningSendsItsWholeStageThroughEvaluate) {
+  // Where one of the 6 label combinations declines its shifts (mode 2 at k % 3 == 1) and the
+  // others give them, the stage's nodes are all evaluated, as where every combination declines,
+  // and the bytes are the general code's for any number of threads.
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    SCOPED_TRACE(dp::ToString(boundary));
+    dp::Options o;
+    o.boundary = boundary;
+    o.store_cost_to_go = true;
+    o.fast_paths = false;
+    o.num_threads = 1;
+    const dp::Solution general = dp::Solve(ModeShift(true, true), o);
+    EXPECT_TRUE(general.ok());
+    int64_t evaluated_by_one_thread = -1;
+    for (int threads : {1, 2, 3, 7}) {
+      SCOPED_TRACE(threads);
+      dp::Problem p = ModeShift(true, true);
+      static_cast<ModeShiftModel&>(*std::const_pointer_cast<dp::Model>(p.model)).declined_mode =
+          2.0;
+      dp::Options fast = o;
+      fast.fast_paths = true;
+      fast.num_threads = threads;
+      fast.min_pairs_per_thread = 0;
+      fast.block_pairs = 100;
+      dp::testing::ExpectBitwise(general, dp::Solve(p, fast));
+      const int64_t evaluated = static_cast<const ModeShiftModel&>(*p.model).evaluated_pairs;
+      if (evaluated_by_one_thread < 0) evaluated_by_one_thread = evaluated;
+      EXPECT_EQ(evaluated, evaluated_by_one_thread);
+    }
+    // Against the model that offers every combination: the stages k = 1, 4, 7 (k % 3 == 1,
+    // below N - 1) are evaluated whole, 21 x 3 x 2 states by 9 x 3 inputs each.
+    const dp::Problem offering = ModeShift(true, true);
+    dp::Options one = o;
+    one.fast_paths = true;
+    dp::Solve(offering, one);
+    const int64_t offered = static_cast<const ModeShiftModel&>(*offering.model).evaluated_pairs;
+    int declined_stages = 0;
+    for (int k = 0; k + 1 < kStages; ++k) declined_stages += k % 3 == 1 ? 1 : 0;
+    EXPECT_EQ(evaluated_by_one_thread - offered, int64_t{declined_stages} * 21 * 3 * 2 * 9 * 3);
   }
 }
 
