@@ -114,6 +114,27 @@ dp::Problem ModeShift(bool flag, bool offers) {
   return p;
 }
 
+// The general code's options: one thread, the tables kept for the comparison.
+dp::Options GeneralOptions(dp::Boundary boundary) {
+  dp::Options o;
+  o.boundary = boundary;
+  o.store_cost_to_go = true;
+  o.fast_paths = false;
+  o.num_threads = 1;
+  return o;
+}
+
+// The same on the fast path with `threads` threads, in chunks of 3 nodes (block_pairs / 27
+// inputs), however few pairs a thread gets.
+dp::Options FastOptions(const dp::Options& general, int threads) {
+  dp::Options fast = general;
+  fast.fast_paths = true;
+  fast.num_threads = threads;
+  fast.min_pairs_per_thread = 0;
+  fast.block_pairs = 100;
+  return fast;
+}
+
 }  // namespace
 
 TEST(DiscreteShift, TheFastPathGivesTheGeneralCodesResultsBitwise) {
@@ -160,26 +181,17 @@ TEST(DiscreteShift, TheModelIsNotEvaluatedWhereItOffersItsShifts) {
 
 TEST(DiscreteShift, ThreadsSharingTheStagePreparationGiveTheSameBytes) {
   // The threads of a stage share its preparation (the settling of the 6 label combinations and
-  // the interleaving of the tables) and then its nodes in chunks of 3 (block_pairs / 27 inputs):
-  // 1, 2 and 3 threads, more threads than parts or than cores, give the general code's bytes.
+  // the interleaving of the tables) and then its nodes in chunks of 3: 1, 2 and 3 threads, more
+  // threads than parts or than cores, give the general code's bytes.
   for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
     const dp::Problem p = ModeShift(true, true);
-    dp::Options o;
-    o.boundary = boundary;
-    o.store_cost_to_go = true;
-    o.fast_paths = false;
-    o.num_threads = 1;
+    const dp::Options o = GeneralOptions(boundary);
     const dp::Solution general = dp::Solve(p, o);
     SCOPED_TRACE(dp::ToString(boundary));
     EXPECT_TRUE(general.ok());
     for (int threads : {1, 2, 3, 7}) {
       SCOPED_TRACE(threads);
-      dp::Options fast = o;
-      fast.fast_paths = true;
-      fast.num_threads = threads;
-      fast.min_pairs_per_thread = 0;
-      fast.block_pairs = 100;
-      dp::testing::ExpectBitwise(general, dp::Solve(p, fast));
+      dp::testing::ExpectBitwise(general, dp::Solve(p, FastOptions(o, threads)));
     }
   }
 }
@@ -190,11 +202,7 @@ TEST(DiscreteShift, OneCombinationDecliningSendsItsWholeStageThroughEvaluate) {
   // and the bytes are the general code's for any number of threads.
   for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
     SCOPED_TRACE(dp::ToString(boundary));
-    dp::Options o;
-    o.boundary = boundary;
-    o.store_cost_to_go = true;
-    o.fast_paths = false;
-    o.num_threads = 1;
+    const dp::Options o = GeneralOptions(boundary);
     const dp::Solution general = dp::Solve(ModeShift(true, true), o);
     EXPECT_TRUE(general.ok());
     int64_t evaluated_by_one_thread = -1;
@@ -203,12 +211,7 @@ TEST(DiscreteShift, OneCombinationDecliningSendsItsWholeStageThroughEvaluate) {
       dp::Problem p = ModeShift(true, true);
       static_cast<ModeShiftModel&>(*std::const_pointer_cast<dp::Model>(p.model)).declined_mode =
           2.0;
-      dp::Options fast = o;
-      fast.fast_paths = true;
-      fast.num_threads = threads;
-      fast.min_pairs_per_thread = 0;
-      fast.block_pairs = 100;
-      dp::testing::ExpectBitwise(general, dp::Solve(p, fast));
+      dp::testing::ExpectBitwise(general, dp::Solve(p, FastOptions(o, threads)));
       const int64_t evaluated = static_cast<const ModeShiftModel&>(*p.model).evaluated_pairs;
       if (evaluated_by_one_thread < 0) evaluated_by_one_thread = evaluated;
       EXPECT_EQ(evaluated, evaluated_by_one_thread);
