@@ -12,6 +12,7 @@
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/policy_table.hpp"
 #include "dpem/dp/problem.hpp"
+#include "dpem/dp/simd_clones.hpp"
 #include "dpem/dp/simulate.hpp"
 #include "dpem/dp/solution.hpp"
 #include "dpem/dp/solver.hpp"
