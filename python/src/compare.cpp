@@ -17,14 +17,11 @@
 #include "builtin_problem.hpp"
 #include "dpem/controllers/registry.hpp"
 #include "dpem/models/cycle_registry.hpp"
+#include "dpem/study/assemble.hpp"
 #include "dpem/study/compare_run.hpp"
 #include "json_convert.hpp"
 #include "options_convert.hpp"
 #include "solve_record.hpp"
-
-#ifdef DPEM_HAVE_SDP
-#include "dpem/sdp/compare_entry.hpp"
-#endif
 
 namespace dpem::python {
 
@@ -35,18 +32,9 @@ namespace ctl = controllers;
 // The built-in controllers, and the stochastic DP (trained on `training`, or on the compared
 // cycle when it is empty) when the module was built with SuiteSparse: as `dpem compare`.
 ctl::ControllerRegistry Registry(const std::vector<models::Cycle>& training = {}) {
-#ifdef DPEM_HAVE_SDP
   std::string names;
   for (const models::Cycle& c : training) names += (names.empty() ? "" : ",") + c.name();
-  return sdp::ControllersWithSdp(training, names);
-#else
-  if (!training.empty()) {
-    throw py::value_error(
-        "train_cycles: this dpem was built without SuiteSparse, so without the "
-        "stochastic DP (sdp)");
-  }
-  return ctl::BuiltinControllers();
-#endif
+  return study::CompareRegistry(training, names, "train_cycles");
 }
 
 // Held by a shared pointer: ControllerSettings::Parameters() binds to the object's address. The

@@ -36,17 +36,25 @@ dp::Problem BuildOrThrow(const problems::PowertrainProblem& problem, const model
 }
 
 controllers::ControllerRegistry CompareRegistry(const std::string& train_cycles) {
-#ifdef DPEM_HAVE_SDP
   std::vector<models::Cycle> training;
   for (const std::string& name : controllers::SplitNames(train_cycles)) {
     training.push_back(LoadCycle(name));
   }
-  return sdp::ControllersWithSdp(std::move(training), train_cycles);
+  return CompareRegistry(std::move(training), train_cycles, "--train-cycles");
+}
+
+controllers::ControllerRegistry CompareRegistry(std::vector<models::Cycle> training,
+                                                const std::string& names,
+                                                const std::string& option) {
+#ifdef DPEM_HAVE_SDP
+  (void)option;
+  return sdp::ControllersWithSdp(std::move(training), names);
 #else
-  if (!train_cycles.empty()) {
-    throw RunError(
-        "--train-cycles: this dpem was built without SuiteSparse, so without the "
-        "stochastic DP (sdp)");
+  (void)names;
+  if (!training.empty()) {
+    throw RunError(option +
+                   ": this dpem was built without SuiteSparse, so without the stochastic DP "
+                   "(sdp)");
   }
   return controllers::BuiltinControllers();
 #endif

@@ -22,6 +22,12 @@ dp::Problem BuildOrThrow(const problems::PowertrainProblem& problem, const model
 // The built-in controllers, and the stochastic DP trained on `train_cycles` (comma-separated)
 // when SuiteSparse was found (RunError for training cycles without it).
 controllers::ControllerRegistry CompareRegistry(const std::string& train_cycles);
+// The same for cycles at hand (empty: the stochastic DP trains on the compared cycle), recorded
+// as `names`; `option` is the front end's name for the training cycles, for the message
+// without SuiteSparse.
+controllers::ControllerRegistry CompareRegistry(std::vector<models::Cycle> training,
+                                                const std::string& names,
+                                                const std::string& option);
 
 // The controllers a run file may configure: the built-in ones and the stochastic DP's.
 controllers::ControllerRegistry RunFileRegistry();
