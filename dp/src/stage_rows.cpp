@@ -62,15 +62,15 @@ void StageRows::Gather(int k, int last_stage, int width, OwnSlab own, Batch& bat
   const int count = std::min(batch_stages_, last_stage + 1 - k);
   // Each process's slabs of the batch's stages lie together, so that one collective gathers
   // them; then they are put in rows of every node.
-  std::vector<int64_t> offsets(slabs_.size());
-  for (std::size_t r = 0; r < slabs_.size(); ++r) offsets[r] = slabs_[r] * count;
+  batch.offsets.resize(slabs_.size());
+  for (std::size_t r = 0; r < slabs_.size(); ++r) batch.offsets[r] = slabs_[r] * count;
   batch.scratch.resize(static_cast<std::size_t>(num_nodes_ * count * width));
   const auto w = static_cast<std::size_t>(width);
   for (int j = 0; j < count; ++j) {
     std::memcpy(batch.scratch.data() + static_cast<std::size_t>(first_ * count + j * own_) * w,
                 own(k + j), static_cast<std::size_t>(own_) * w);
   }
-  distribution_->AllGather(batch.scratch.data(), width, offsets);
+  distribution_->AllGather(batch.scratch.data(), width, batch.offsets);
   for (std::size_t r = 0; r + 1 < slabs_.size(); ++r) {
     const int64_t first = slabs_[r], size = slabs_[r + 1] - slabs_[r];
     for (int j = 0; j < count; ++j) {

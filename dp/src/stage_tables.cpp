@@ -151,7 +151,11 @@ void StageTables::Exchange(int k, int64_t* counters) {
       8;
   result_.exchange_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!store_) return;
+  KeepSlab(k);
+}
+
+void StageTables::KeepSlab(int k) {
+  if (!store_ || !rolling_) return;
   const auto slab = static_cast<std::size_t>(end_ - first_);
   const auto at = static_cast<std::size_t>(k) * slab;
   std::copy_n(table(k) + first_, slab, result_.tables->values.data() + at);
@@ -262,12 +266,7 @@ void StageTables::FillTerminal(NodeMinimizer& minimizer) {
     jn[point] = arrival.At(ptrs.data(), 0);
     if (vn != nullptr) vn[point] = minimizer.level().Distance(n, x.data());
   }
-  if (store_ && rolling_) {  // distributed: every process has computed the whole of J_N
-    const auto slab = static_cast<std::size_t>(end_ - first_);
-    const auto at = static_cast<std::size_t>(n) * slab;
-    std::copy_n(jn + first_, slab, result_.tables->values.data() + at);
-    if (vn != nullptr) std::copy_n(vn + first_, slab, result_.level_tables->values.data() + at);
-  }
+  KeepSlab(n);  // distributed: every process has computed the whole of J_N
 }
 
 BackwardResult StageTables::Finish(int infeasible_stage, int unreachable_stage,

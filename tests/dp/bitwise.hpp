@@ -16,6 +16,17 @@ inline bool SameBytes(const double* a, const double* b, std::size_t n) {
   return n == 0 || std::memcmp(a, b, n * sizeof(double)) == 0;
 }
 
+// The states and inputs of two trajectories, byte for byte (NaN after a run leaves the feasible
+// set, so not ==).
+inline void ExpectSameTrajectoryBytes(const Trajectory& a, const Trajectory& b) {
+  ASSERT_EQ(a.states.size(), b.states.size());
+  EXPECT_TRUE(
+      SameBytes(a.states.data(), b.states.data(), static_cast<std::size_t>(a.states.size())));
+  ASSERT_EQ(a.inputs.size(), b.inputs.size());
+  EXPECT_TRUE(
+      SameBytes(a.inputs.data(), b.inputs.data(), static_cast<std::size_t>(a.inputs.size())));
+}
+
 inline void ExpectBitwise(const Solution& a, const Solution& b) {
   ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
   // Every stage's J where the solves kept it (Options::store_cost_to_go, forward = reoptimize);
@@ -42,13 +53,7 @@ inline void ExpectBitwise(const Solution& a, const Solution& b) {
     }
   }
   EXPECT_EQ(std::memcmp(&a.cost, &b.cost, sizeof(double)), 0);
-  ASSERT_EQ(a.trajectory.states.size(), b.trajectory.states.size());
-  EXPECT_TRUE(SameBytes(a.trajectory.states.data(), b.trajectory.states.data(),
-                        static_cast<std::size_t>(a.trajectory.states.size())));
-  ASSERT_EQ(a.trajectory.inputs.size(), b.trajectory.inputs.size());
-  // NaN after the run leaves the feasible set, so not ==.
-  EXPECT_TRUE(SameBytes(a.trajectory.inputs.data(), b.trajectory.inputs.data(),
-                        static_cast<std::size_t>(a.trajectory.inputs.size())));
+  ExpectSameTrajectoryBytes(a.trajectory, b.trajectory);
 }
 
 // A fast path is held to the general code (fast_paths = false) and to two threads over several

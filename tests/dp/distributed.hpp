@@ -125,12 +125,7 @@ inline void ExpectSlabOf(const Solution& one, const Solution& part, int rank) {
   EXPECT_TRUE(SameBytes(&one.cost_to_go_initial, &part.cost_to_go_initial, 1));
   EXPECT_TRUE(SameBytes(&one.level_set_initial, &part.level_set_initial, 1));
   EXPECT_EQ(one.statistics.pairs_evaluated, part.statistics.pairs_evaluated);
-  ASSERT_EQ(one.trajectory.states.size(), part.trajectory.states.size());
-  EXPECT_TRUE(SameBytes(one.trajectory.states.data(), part.trajectory.states.data(),
-                        static_cast<std::size_t>(one.trajectory.states.size())));
-  ASSERT_EQ(one.trajectory.inputs.size(), part.trajectory.inputs.size());
-  EXPECT_TRUE(SameBytes(one.trajectory.inputs.data(), part.trajectory.inputs.data(),
-                        static_cast<std::size_t>(one.trajectory.inputs.size())));
+  ExpectSameTrajectoryBytes(one.trajectory, part.trajectory);
   if (!part.policy) return;
   ASSERT_EQ(part.node_slabs.size(),
             static_cast<std::size_t>(part.options.distribution->size()) + 1);

@@ -48,6 +48,7 @@ class StageRows {
   struct Batch {
     int first = -1, count = 0;
     std::vector<uint8_t> scratch;  // the processes' slabs of the batch, process-major
+    std::vector<int64_t> offsets;  // of each process's slabs in `scratch`, in entries
     bool Holds(int k) const { return k >= first && k < first + count; }
   };
   // Gathers the stages from k on (at most batch_stages_, up to last_stage) into `rows`;

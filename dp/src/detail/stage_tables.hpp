@@ -67,6 +67,10 @@ class StageTables {
                         int64_t workspace_bytes);
 
  private:
+  // Distributed with every stage stored: this process's slab of J_k (and V_k), from the rolling
+  // buffers into the stored tables.
+  void KeepSlab(int k);
+
   bool NodeAllowed(int k, const double* x) const;
 
   const Problem& problem_;
