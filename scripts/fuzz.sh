@@ -31,7 +31,9 @@ for i in "${!harnesses[@]}"; do
   echo "fuzz $h: ${seconds} s, ${runs#stat::number_of_executed_units: } inputs run"
   if compgen -G "build/fuzz/findings/$h-*" >/dev/null; then
     echo "fuzz $h: a finding, see build/fuzz/$h.log and $(ls build/fuzz/findings/$h-*)" >&2
-    grep -E "ERROR|SUMMARY|#0 |#1 |#2 |#3 " "build/fuzz/$h.log" | head -20 >&2
+    # The cause before the stack: an uncaught exception (terminate), a UBSan or ASan report.
+    grep -E "terminate called|what\(\)|runtime error|ERROR|SUMMARY|#[0-9] " "build/fuzz/$h.log" |
+      head -24 >&2
     status=1
   fi
 done

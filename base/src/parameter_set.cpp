@@ -53,6 +53,16 @@ std::string Quote(const std::string& v) {
   return out + "\"";
 }
 
+// A number node as a double. toml++'s value<double>() declines an integer beyond 2^53 (it would
+// round), which left an empty optional to throw std::bad_optional_access (found by the fuzz
+// harness); the rounded value goes on to the range check, which names the key.
+double NumberOf(const toml::node& node) {
+  if (const toml::value<int64_t>* integer = node.as_integer()) {
+    return static_cast<double>(integer->get());
+  }
+  return node.as_floating_point()->get();
+}
+
 std::string Where(const std::string& source, const toml::source_region& region) {
   std::string s = source;
   if (region.begin.line > 0) s += ":" + std::to_string(region.begin.line);
@@ -364,7 +374,7 @@ void ParameterSet::LoadString(const std::string& text, const std::string& source
           switch (e->kind) {
             case Kind::kNumber:
               if (!node.is_number()) wrong_type(type);
-              *static_cast<double*>(e->target) = node.value<double>().value();
+              *static_cast<double*>(e->target) = NumberOf(node);
               break;
             case Kind::kInteger:
               if (!node.is_integer()) wrong_type(type);
@@ -404,11 +414,11 @@ void ParameterSet::LoadString(const std::string& text, const std::string& source
             case Kind::kListAlias: {
               std::vector<double> values;
               if (node.is_number()) {
-                values.push_back(node.value<double>().value());
+                values.push_back(NumberOf(node));
               } else if (node.is_array()) {
                 for (auto&& item : *node.as_array()) {
                   if (!item.is_number()) wrong_type("a list with a non-number in it");
-                  values.push_back(item.value<double>().value());
+                  values.push_back(NumberOf(item));
                 }
               } else {
                 wrong_type(type);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "dpem/study/run_error.hpp"
@@ -37,15 +38,21 @@ bool IsRange(const toml::table& t) {
   return true;
 }
 
-double NumberOf(const toml::table& t, const char* key) {
-  return t.get(key)->value<double>().value();
+// A range's bound or step as a double. A range counts in doubles, so its integers must be exact
+// there: toml++'s value<double>() declines one beyond 2^53, and so does this, with the key.
+double NumberOf(const std::filesystem::path& file, const std::string& sweep_key,
+                const toml::table& t, const char* key) {
+  const toml::node& node = *t.get(key);
+  if (const std::optional<double> v = node.value<double>()) return *v;
+  throw RunError(Where(file, node) + "[sweep] " + sweep_key + ": " + key + " = " + Literal(node) +
+                 " is beyond 2^53 = 9007199254740992, where a range's integers stop being exact");
 }
 
 // {from, to, step}: the values from + i step up to `to` (a rounding's worth beyond it included).
 std::vector<std::string> RangeValues(const std::filesystem::path& file, const std::string& key,
                                      const toml::table& range) {
-  const double from = NumberOf(range, "from"), to = NumberOf(range, "to"),
-               step = NumberOf(range, "step");
+  const double from = NumberOf(file, key, range, "from"), to = NumberOf(file, key, range, "to"),
+               step = NumberOf(file, key, range, "step");
   const std::string where = Where(file, range) + "[sweep] " + key + ": ";
   if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step)) {
     throw RunError(where + "from, to and step must be finite numbers");

@@ -92,6 +92,20 @@ TEST(ParameterSet, ErrorsNameFileLineKeyAndRange) {
   EXPECT_NE(LoadError("[vehicle]\nmass = \"heavy\"\n").find("got a string"), std::string::npos);
 }
 
+// toml++ gives no double for an integer beyond 2^53; the fuzz harness found that this once threw
+// std::bad_optional_access, past every handler, instead of the range error.
+TEST(ParameterSet, AnIntegerBeyondTwoToTheFiftyThreeIsARangeErrorNotACrash) {
+  EXPECT_EQ(LoadError("[vehicle]\nmass = 9007199254740993\n"),
+            "car.toml:2: key 'vehicle.mass' = 9007199254740992.0 is out of range: expected a "
+            "number from 100.0 to 100000.0 kg");
+  EXPECT_NE(LoadError("[gearbox]\nratios = [2, -9223372036854775808]\n")
+                .find("key 'gearbox.ratios', value 2 = -9.2233720368547758e+18 is out of range"),
+            std::string::npos);
+  EXPECT_NE(LoadError("[gearbox]\nratios = 9223372036854775807\n")
+                .find("key 'gearbox.ratios', value 1 = 9.2233720368547758e+18 is out of range"),
+            std::string::npos);
+}
+
 TEST(ParameterSet, MissingFileIsNamed) {
   Params p;
   base::ParameterSet s = Declare(p);

@@ -213,6 +213,8 @@ TEST_F(Sweep, BadSweepsAreRefusedBeforeAnyWork) {
       {"battery.capacity_ah = {from = 5, to = 7, step = 0}", "a step of zero"},
       {"battery.capacity_ah = {from = 7, to = 5, step = 1}", "the range is empty"},
       {"battery.capacity_ah = 6", "takes a list"},
+      {"battery.capacity_ah = {from = 5, to = 9007199254740993, step = 1}",
+       "to = 9007199254740993 is beyond 2^53"},
       {"vehicle.mass = {from = 1, to = 10000, step = 1}\nbattery.capacity_ah = {from = 1, to = "
        "1000, step = 1}",
        "more than 1000000 (pass --yes"},
