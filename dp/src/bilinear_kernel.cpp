@@ -45,6 +45,7 @@ DPEM_LANES_INLINE Group LoadTail(const double* x0, const double* x1, const doubl
 }
 
 // Four pairs' values under the plain rule.
+template <bool kFinite>
 DPEM_LANES_INLINE Vec PlainLanes4(const BilinearKernelStage& st, Group g) {
   const Vec zero = Splat(0.0), one = Splat(1.0);
   // UsablePair: flagged feasible (pair l's byte is byte l of the word) with a finite cost.
@@ -64,7 +65,9 @@ DPEM_LANES_INLINE Vec PlainLanes4(const BilinearKernelStage& st, Group g) {
   const Quads q = LoadQuads(st.j_cells, node);
   const Vec corner[4] = {q.c0, q.c1, q.c2, q.c3};
   Vec jv = zero;
-  for (int c = 0; c < 4; ++c) jv = jv + (w[c] > zero ? w[c] * corner[c] : zero);
+  for (int c = 0; c < 4; ++c) {
+    jv = jv + (kFinite || w[c] > zero ? w[c] * corner[c] : zero);  // see CornerSum
+  }
   const Vec infeasible = Splat(st.infeasible);
   return ok ? (jv >= infeasible ? infeasible : g.cost + jv) : infeasible;  // PairTotal
 }
@@ -86,16 +89,23 @@ struct LevelLanesOut {
 };
 
 // The bilinear corner sum of four lanes' cells, each weight's corner only where it is positive.
+// kFinite: every corner of the stage's tables is finite (CellQuads::finite), and then a corner of
+// zero weight adds w c = +-0 to a sum that starts at +0 and so is never -0: the sum's bits are the
+// same with it as without it, and the test and select per corner go. (An infinite corner of zero
+// weight would add NaN.)
 // (A function, not a lambda: a lambda's body is not inlined at -O0, and a vector returned by value
 // across the ISA boundary of the AVX2 clone comes back in the wrong register.)
+template <bool kFinite>
 DPEM_LANES_INLINE Vec CornerSum(const Vec (&w)[4], const Mask (&positive)[4], const Quads& q) {
   const Vec corner[4] = {q.c0, q.c1, q.c2, q.c3};
   Vec sum = Splat(0.0);
-  for (int c = 0; c < 4; ++c) sum = sum + (positive[c] ? w[c] * corner[c] : Splat(0.0));
+  for (int c = 0; c < 4; ++c) {
+    sum = sum + (kFinite || positive[c] ? w[c] * corner[c] : Splat(0.0));
+  }
   return sum;
 }
 
-template <bool kInterior>
+template <bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const LevelConstants& k,
                                             Group g) {
   const Vec zero = Splat(0.0), one = Splat(1.0);
@@ -136,15 +146,18 @@ DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const
   const Index node = cell[0] + cell[1] * k.stride;
   const Vec u0 = one - t[0], u1 = one - t[1];
   const Vec w[4] = {u0 * u1, t[0] * u1, u0 * t[1], t[0] * t[1]};
-  Mask positive[4];
-  for (int c = 0; c < 4; ++c) positive[c] = w[c] > zero;
-  r.jv = CornerSum(w, positive, LoadQuads<8>(st.j_cells, node));
-  const Vec vv = CornerSum(w, positive, LoadQuads<8>(st.v_cells, node));
+  Mask positive[4] = {};
+  if constexpr (!kFinite) {
+    for (int c = 0; c < 4; ++c) positive[c] = w[c] > zero;
+  }
+  r.jv = CornerSum<kFinite>(w, positive, LoadQuads<8>(st.j_cells, node));
+  const Vec vv = CornerSum<kFinite>(w, positive, LoadQuads<8>(st.v_cells, node));
   r.value = g.cost + r.jv;
   r.level = kInterior ? vv : WithOffGrid(vv, outside);
   return r;
 }
 
+template <bool kFinite>
 DPEM_LANES_INLINE PlainMinimum RunPlain(const BilinearKernelStage& st, const double* x0,
                                         const double* x1, const double* cost,
                                         const uint8_t* feasible, int64_t count) {
@@ -153,11 +166,12 @@ DPEM_LANES_INLINE PlainMinimum RunPlain(const BilinearKernelStage& st, const dou
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   int64_t p = 0;
   for (; p + 4 <= count; p += 4) {
-    m.Take(PlainLanes4(st, Load(x0 + p, x1 + p, cost + p, feasible + p)), index);
+    m.Take(PlainLanes4<kFinite>(st, Load(x0 + p, x1 + p, cost + p, feasible + p)), index);
     index += four;
   }
   if (p < count) {  // the padding is not a pair
-    const Vec tail = PlainLanes4(st, LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p));
+    const Vec tail =
+        PlainLanes4<kFinite>(st, LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p));
     m.Take(index < n ? tail : Splat(kInf), index);
   }
   return m.Result(st.infeasible);
@@ -174,7 +188,7 @@ DPEM_LANES_INLINE Group GroupAt(const double* x0, const double* x1, const double
 // infeasible cost. V < least implies V < inf; V <= 0 does too, and value < best (<= infeasible)
 // implies value < infeasible. The least V's value is found again only where it is used (no pair
 // with V <= 0), from the same lanes.
-template <bool kInterior>
+template <bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LevelMinimum RunLevel(const BilinearKernelStage& st, const LevelConstants& k,
                                         const double* x0, const double* x1, const double* cost,
                                         const uint8_t* feasible, int64_t count) {
@@ -184,7 +198,7 @@ DPEM_LANES_INLINE LevelMinimum RunLevel(const BilinearKernelStage& st, const Lev
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   for (int64_t p = 0; p < count; p += 4) {
     const LevelLanesOut r =
-        LevelLanes4<kInterior>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
+        LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
     const Mask in = r.ok & (r.jv < k.infeasible);
     const Mask lower = in & (r.value < k.infeasible) & (r.level < least);
     least = lower ? r.level : least;
@@ -207,7 +221,7 @@ DPEM_LANES_INLINE LevelMinimum RunLevel(const BilinearKernelStage& st, const Lev
     if (m.best_p < 0) {
       const int64_t p = l.index & ~int64_t{3};
       const LevelLanesOut again =
-          LevelLanes4<kInterior>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
+          LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
       m.least_level_value = again.value[l.index & 3];
     }
   }
@@ -230,7 +244,8 @@ DPEM_LANES_INLINE bool AllOnGrid(const BilinearKernelStage& st, const double* x0
 DPEM_SIMD_CLONES PlainMinimum Plain(const BilinearKernelStage& st, const double* x0,
                                     const double* x1, const double* cost, const uint8_t* feasible,
                                     int64_t count) {
-  return RunPlain(st, x0, x1, cost, feasible, count);
+  if (st.finite) return RunPlain<true>(st, x0, x1, cost, feasible, count);
+  return RunPlain<false>(st, x0, x1, cost, feasible, count);
 }
 
 DPEM_SIMD_CLONES LevelMinimum Level(const BilinearKernelStage& st, const double* x0,
@@ -246,10 +261,13 @@ DPEM_SIMD_CLONES LevelMinimum Level(const BilinearKernelStage& st, const double*
   }
   k.stride = Index{1, 1, 1, 1} * st.stride;
   k.infeasible = Splat(st.infeasible);
-  if (AllOnGrid(st, x0, x1, cost, feasible, count)) {
-    return RunLevel<true>(st, k, x0, x1, cost, feasible, count);
+  const bool interior = AllOnGrid(st, x0, x1, cost, feasible, count);
+  if (st.finite) {
+    return interior ? RunLevel<true, true>(st, k, x0, x1, cost, feasible, count)
+                    : RunLevel<false, true>(st, k, x0, x1, cost, feasible, count);
   }
-  return RunLevel<false>(st, k, x0, x1, cost, feasible, count);
+  return interior ? RunLevel<true, false>(st, k, x0, x1, cost, feasible, count)
+                  : RunLevel<false, false>(st, k, x0, x1, cost, feasible, count);
 }
 
 }  // namespace

@@ -119,6 +119,7 @@ NdShift::NdShift(const Problem& problem, const Options& options) : problem_(prob
   // small enough that the threads share it.
   interleave_nodes_ = 512;
   interleave_parts_ = (nodes + interleave_nodes_ - 1) / interleave_nodes_;
+  part_finite_.assign(static_cast<std::size_t>(interleave_parts_), 0);
   labels_.assign(static_cast<std::size_t>(grid.dims()), std::nan(""));
   const auto answers = static_cast<std::size_t>(combinations_ * nu_);
   next_.assign(answers * static_cast<std::size_t>(grid.dims()), 0.0);
@@ -177,8 +178,15 @@ void NdShift::SettlePart(int64_t part, const double* table, const double* level)
     return;
   }
   const int64_t begin = (part - combinations_) * interleave_nodes_;
-  InterleaveTables(table, level, begin,
-                   std::min(begin + interleave_nodes_, problem_.grid.num_nodes()));
+  const bool finite = InterleaveTables(
+      table, level, begin, std::min(begin + interleave_nodes_, problem_.grid.num_nodes()));
+  part_finite_[static_cast<std::size_t>(part - combinations_)] = finite ? 1 : 0;
+}
+
+bool NdShift::CellsFinite() const {
+  uint8_t all = 1;
+  for (uint8_t f : part_finite_) all &= f;
+  return all != 0;
 }
 
 void NdShift::Settle(int64_t d) {
@@ -234,25 +242,31 @@ void NdShift::Settle(int64_t d) {
   interior_[static_cast<std::size_t>(d)] = interior ? 1 : 0;
 }
 
-void NdShift::InterleaveTables(const double* table, const double* level, int64_t begin,
+bool NdShift::InterleaveTables(const double* table, const double* level, int64_t begin,
                                int64_t end) {
   const int64_t stride = kernel_.stride;
   // Only nodes that start a cell along the continuous axis are read.
   end = std::min(end, problem_.grid.num_nodes() - stride);
   double* out = cells_begin_;
+  // v - v is 0 for a finite v and NaN otherwise: the sum stays 0 iff every value is finite.
+  double zero_if_finite = 0.0;
   if (level_set_) {
     for (int64_t b = begin; b < end; ++b) {
       out[4 * b] = table[b];
       out[4 * b + 1] = table[b + stride];
       out[4 * b + 2] = level[b];
       out[4 * b + 3] = level[b + stride];
+      zero_if_finite += (table[b] - table[b]) + (table[b + stride] - table[b + stride]) +
+                        (level[b] - level[b]) + (level[b + stride] - level[b + stride]);
     }
   } else {
     for (int64_t b = begin; b < end; ++b) {
       out[2 * b] = table[b];
       out[2 * b + 1] = table[b + stride];
+      zero_if_finite += (table[b] - table[b]) + (table[b + stride] - table[b + stride]);
     }
   }
+  return zero_if_finite == 0.0;
 }
 
 NdShiftInputs NdShift::InputsOf(int64_t node) const {
@@ -270,6 +284,7 @@ NdShiftInputs NdShift::InputsOf(int64_t node) const {
   in.least_increment = least_increment_[d];
   in.most_increment = most_increment_[d];
   in.interior = interior_[d] != 0;
+  in.finite = CellsFinite();
   return in;
 }
 

@@ -15,7 +15,11 @@ namespace {
 using namespace simd;  // NOLINT: the kernel's vocabulary
 
 // Four pairs j .. j + 3 as NdKernelValues gives them: the plain rule's values.
-template <bool kNearest>
+// kFinite (NdShiftInputs::finite): every value of the cells is finite, and then a corner of zero
+// weight adds w c = +-0 to a sum that starts at +0 and so is never -0: the sum's bits are the
+// same with it as without it, so the corners' tests and selects go. (An infinite corner of zero
+// weight would add NaN.)
+template <bool kNearest, bool kFinite>
 DPEM_LANES_INLINE Vec PairLanes(const NdShiftKernelStage& st, const Vec origin,
                                 const NdShiftInputs& in, int64_t j) {
   const Vec zero = Splat(0.0), one = Splat(1.0), half = Splat(0.5);
@@ -49,25 +53,36 @@ DPEM_LANES_INLINE Vec PairLanes(const NdShiftKernelStage& st, const Vec origin,
   } else {
     // CornerSum<1>: 0 + the corners of positive weight, in corner order.
     const Vec w0 = one - t;
-    const Mask left = w0 > zero, right = t > zero;
-    jv = (zero + (left ? w0 * j0 : zero)) + (right ? t * j1 : zero);
+    if constexpr (kFinite) {
+      jv = (zero + w0 * j0) + t * j1;
+    } else {
+      const Mask left = w0 > zero, right = t > zero;
+      jv = (zero + (left ? w0 * j0 : zero)) + (right ? t * j1 : zero);
+    }
   }
   const Vec infeasible = Splat(st.infeasible);
   return ok ? (jv >= infeasible ? infeasible : c + jv) : infeasible;  // PairTotal
 }
 
-template <bool kNearest>
-DPEM_LANES_INLINE PlainMinimum Plain(const NdShiftKernelStage& st, double x0,
-                                     const NdShiftInputs& in) {
+template <bool kNearest, bool kFinite>
+DPEM_LANES_INLINE PlainMinimum PlainLoop(const NdShiftKernelStage& st, double x0,
+                                         const NdShiftInputs& in) {
   const Vec origin = Splat(x0), four = Splat(4.0), count = Splat(static_cast<double>(in.count));
   PlainLanes m;
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   for (int64_t j = 0; j < in.padded; j += 4) {
-    const Vec value = PairLanes<kNearest>(st, origin, in, j);
+    const Vec value = PairLanes<kNearest, kFinite>(st, origin, in, j);
     m.Take(index < count ? value : Splat(kInf), index);  // the padding is not a pair
     index += four;
   }
   return m.Result(st.infeasible);
+}
+
+template <bool kNearest>
+DPEM_LANES_INLINE PlainMinimum Plain(const NdShiftKernelStage& st, double x0,
+                                     const NdShiftInputs& in) {
+  if (!kNearest && in.finite) return PlainLoop<kNearest, true>(st, x0, in);
+  return PlainLoop<kNearest, false>(st, x0, in);
 }
 
 // The level set's lanes take fewer steps than PairLanes<true> gives them, with the same results
@@ -88,7 +103,7 @@ struct LevelLanesOut {
   Vec value, level, jv;
 };
 
-template <bool kNearest, bool kInterior>
+template <bool kNearest, bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
                                                const LevelConstants& k, const NdShiftInputs& in,
                                                int64_t j) {
@@ -126,9 +141,14 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
     vv = up ? q.c3 : q.c2;
   } else {
     const Vec w0 = one - t;
-    const Mask left = w0 > zero, right = t > zero;
-    r.jv = (zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero);
-    vv = (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero);
+    if constexpr (kFinite) {  // see PairLanes
+      r.jv = (zero + w0 * q.c0) + t * q.c1;
+      vv = (zero + w0 * q.c2) + t * q.c3;
+    } else {
+      const Mask left = w0 > zero, right = t > zero;
+      r.jv = (zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero);
+      vv = (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero);
+    }
   }
   r.value = c + r.jv;
   r.level = kInterior ? vv : WithOffGrid(vv, outside);
@@ -140,7 +160,7 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
 // least V, value < infeasible; V < least implies V < inf, and for the best value, V <= 0 does and
 // value < best (<= infeasible) implies value < infeasible. The least V's value is found again
 // only where it is used (no pair with V <= 0), from the same lanes.
-template <bool kNearest, bool kInterior>
+template <bool kNearest, bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const LevelConstants& k,
                                          const NdShiftInputs& in) {
   const Vec zero = Splat(0.0), four = Splat(4.0), inf = Splat(kInf);
@@ -148,7 +168,7 @@ DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const Lev
   Vec least = inf, least_index = Splat(-1.0);
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   for (int64_t j = 0; j < in.padded; j += 4) {
-    const LevelLanesOut r = LevelPairLanes<kNearest, kInterior>(st, k, in, j);
+    const LevelLanesOut r = LevelPairLanes<kNearest, kInterior, kFinite>(st, k, in, j);
     const Mask in_j = r.jv < k.infeasible;
     const Mask lower = in_j & (r.value < k.infeasible) & (r.level < least);
     least = lower ? r.level : least;
@@ -169,7 +189,8 @@ DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const Lev
     m.least_level = l.value;
     m.least_p = l.index;
     if (m.best_p < 0) {
-      const LevelLanesOut again = LevelPairLanes<kNearest, kInterior>(st, k, in, l.index & ~3);
+      const LevelLanesOut again =
+          LevelPairLanes<kNearest, kInterior, kFinite>(st, k, in, l.index & ~3);
       m.least_level_value = again.value[l.index & 3];
     }
   }
@@ -192,8 +213,12 @@ DPEM_LANES_INLINE LevelMinimum Level(const NdShiftKernelStage& st, double x0,
   // off it.
   const bool interior =
       x0 + in.least_increment >= st.lo && x0 + in.most_increment <= st.hi && in.interior;
-  if (interior) return LevelLoop<kNearest, true>(st, k, in);
-  return LevelLoop<kNearest, false>(st, k, in);
+  if (!kNearest && in.finite) {
+    return interior ? LevelLoop<kNearest, true, true>(st, k, in)
+                    : LevelLoop<kNearest, false, true>(st, k, in);
+  }
+  return interior ? LevelLoop<kNearest, true, false>(st, k, in)
+                  : LevelLoop<kNearest, false, false>(st, k, in);
 }
 
 DPEM_SIMD_CLONES PlainMinimum PlainLinear(const NdShiftKernelStage& st, double x,

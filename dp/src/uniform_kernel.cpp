@@ -55,7 +55,11 @@ inline double ScalarValue(const UniformKernelStage& st, double x, double c, uint
 
 // kShift: `x_next` holds increments, and the next state of pair j is x0 + x_next[j] (the one
 // addition a shift model's Evaluate performs), computed here instead of read.
-template <bool kLine, bool kNearest, bool kShift>
+// kPlainCells (UniformKernelStage::plain_cells): no value of J is infinite, NaN or -0. Then the
+// corner of zero weight may enter the sum: at t = 0, j0 + 0 j1 = j0 + (+-0) is j0 whatever the
+// sign of that zero (j0 is not -0), as j0 + 0 is; at t = 1 likewise for j1. The sum's bits are the
+// same, and the tests and selects per corner go.
+template <bool kLine, bool kNearest, bool kShift, bool kPlainCells>
 inline __attribute__((always_inline)) UniformKernelResult Kernel(
     const UniformKernelStage& st, double x0, const double* __restrict x_next,
     const double* __restrict cost, const uint8_t* __restrict feasible, int64_t count,
@@ -114,6 +118,8 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
     Vec v;
     if constexpr (kNearest) {
       v = t > half ? j1 : j0;
+    } else if constexpr (kPlainCells) {
+      v = (one - t) * j0 + t * j1;
     } else {
       const Vec p0 = t < one ? (one - t) * j0 : zero;
       const Vec p1 = t > zero ? t * j1 : zero;
@@ -167,20 +173,24 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
 }
 
 // One clone pair per rule variant: the template's flags become constants in each.
-#define DPEM_KERNEL(NAME, LINE, NEAREST, SHIFT)                                                 \
+#define DPEM_KERNEL(NAME, LINE, NEAREST, SHIFT, PLAIN_CELLS)                                    \
   DPEM_SIMD_CLONES UniformKernelResult NAME(const UniformKernelStage& st, double x0,            \
                                             const double* x, const double* c, const uint8_t* f, \
                                             int64_t n, double* v, uint8_t* d) {                 \
-    return Kernel<LINE, NEAREST, SHIFT>(st, x0, x, c, f, n, v, d);                              \
+    return Kernel<LINE, NEAREST, SHIFT, PLAIN_CELLS>(st, x0, x, c, f, n, v, d);                 \
   }
-DPEM_KERNEL(KernelPlain, false, false, false)
-DPEM_KERNEL(KernelNearest, false, true, false)
-DPEM_KERNEL(KernelLine, true, false, false)
-DPEM_KERNEL(KernelLineNearest, true, true, false)
-DPEM_KERNEL(ShiftPlain, false, false, true)
-DPEM_KERNEL(ShiftNearest, false, true, true)
-DPEM_KERNEL(ShiftLine, true, false, true)
-DPEM_KERNEL(ShiftLineNearest, true, true, true)
+DPEM_KERNEL(KernelPlain, false, false, false, false)
+DPEM_KERNEL(KernelPlainCells, false, false, false, true)
+DPEM_KERNEL(KernelNearest, false, true, false, false)
+DPEM_KERNEL(KernelLine, true, false, false, false)
+DPEM_KERNEL(KernelLineCells, true, false, false, true)
+DPEM_KERNEL(KernelLineNearest, true, true, false, false)
+DPEM_KERNEL(ShiftPlain, false, false, true, false)
+DPEM_KERNEL(ShiftPlainCells, false, false, true, true)
+DPEM_KERNEL(ShiftNearest, false, true, true, false)
+DPEM_KERNEL(ShiftLine, true, false, true, false)
+DPEM_KERNEL(ShiftLineCells, true, false, true, true)
+DPEM_KERNEL(ShiftLineNearest, true, true, true, false)
 #undef DPEM_KERNEL
 
 }  // namespace
@@ -189,26 +199,32 @@ UniformKernelResult UniformValues(const UniformKernelStage& stage, const double*
                                   const double* cost, const uint8_t* feasible, int64_t count,
                                   double* values, uint8_t* deferred) {
   const double x0 = 0.0;
+  const double* x = x_next;
+  uint8_t* d = deferred;
   if (stage.line) {
-    return stage.nearest
-               ? KernelLineNearest(stage, x0, x_next, cost, feasible, count, values, deferred)
-               : KernelLine(stage, x0, x_next, cost, feasible, count, values, deferred);
+    if (stage.nearest) return KernelLineNearest(stage, x0, x, cost, feasible, count, values, d);
+    if (stage.plain_cells) return KernelLineCells(stage, x0, x, cost, feasible, count, values, d);
+    return KernelLine(stage, x0, x, cost, feasible, count, values, d);
   }
-  return stage.nearest ? KernelNearest(stage, x0, x_next, cost, feasible, count, values, deferred)
-                       : KernelPlain(stage, x0, x_next, cost, feasible, count, values, deferred);
+  if (stage.nearest) return KernelNearest(stage, x0, x, cost, feasible, count, values, d);
+  if (stage.plain_cells) return KernelPlainCells(stage, x0, x, cost, feasible, count, values, d);
+  return KernelPlain(stage, x0, x, cost, feasible, count, values, d);
 }
 
 UniformKernelResult UniformShiftValues(const UniformKernelStage& stage, double x,
                                        const double* increment, const double* cost,
                                        const uint8_t* feasible, int64_t count, double* values,
                                        uint8_t* deferred) {
+  const double* in = increment;
+  uint8_t* d = deferred;
   if (stage.line) {
-    return stage.nearest
-               ? ShiftLineNearest(stage, x, increment, cost, feasible, count, values, deferred)
-               : ShiftLine(stage, x, increment, cost, feasible, count, values, deferred);
+    if (stage.nearest) return ShiftLineNearest(stage, x, in, cost, feasible, count, values, d);
+    if (stage.plain_cells) return ShiftLineCells(stage, x, in, cost, feasible, count, values, d);
+    return ShiftLine(stage, x, in, cost, feasible, count, values, d);
   }
-  return stage.nearest ? ShiftNearest(stage, x, increment, cost, feasible, count, values, deferred)
-                       : ShiftPlain(stage, x, increment, cost, feasible, count, values, deferred);
+  if (stage.nearest) return ShiftNearest(stage, x, in, cost, feasible, count, values, d);
+  if (stage.plain_cells) return ShiftPlainCells(stage, x, in, cost, feasible, count, values, d);
+  return ShiftPlain(stage, x, in, cost, feasible, count, values, d);
 }
 
 }  // namespace dpem::dp::detail

@@ -26,6 +26,7 @@ struct BilinearKernelStage {
   // per pair instead of two).
   const double* j_cells = nullptr;
   const double* v_cells = nullptr;
+  bool finite = false;  // every value of J (and V) is finite: no corner needs its weight tested
   double infeasible = 0.0;
 };
 

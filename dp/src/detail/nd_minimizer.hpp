@@ -127,6 +127,7 @@ class NdMinimizer {
         quads_stage_ = k_next;
       }
       bilinear_stage_.j_cells = cells_.data();
+      bilinear_stage_.finite = cells_.finite();
       bilinear_stage_.v_cells = level_set_ ? cells_.data() + 4 : nullptr;
     }
     return true;
@@ -189,6 +190,13 @@ class NdMinimizer {
     void Fill(const StateGrid& grid, const double* table, const double* level) {
       const int n0 = grid.axis(0).size(), n1 = grid.axis(1).size();
       const int record = level != nullptr ? 8 : 4;
+      // v - v is 0 for a finite v and NaN for an infinite or NaN one; the sum is 0 iff all are.
+      double zero_if_finite = 0.0;
+      for (int64_t b = 0; b < int64_t{n0} * n1; ++b) {
+        zero_if_finite += table[b] - table[b];
+        if (level != nullptr) zero_if_finite += level[b] - level[b];
+      }
+      finite_ = zero_if_finite == 0.0;
       for (int i1 = 0; i1 + 1 < n1; ++i1) {
         for (int i0 = 0; i0 + 1 < n0; ++i0) {
           const int64_t b = i0 + int64_t{i1} * n0;
@@ -201,10 +209,12 @@ class NdMinimizer {
       }
     }
     const double* data() const { return begin_; }
+    bool finite() const { return finite_; }
 
    private:
     std::vector<double> storage_;
     double* begin_ = nullptr;
+    bool finite_ = false;
   };
 
   const Problem* problem_;

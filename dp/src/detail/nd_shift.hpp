@@ -71,8 +71,10 @@ class NdShift {
   // The per-input values of label combination d from the model's answers for it, with the
   // discrete states' limits of the stage being prepared.
   void Settle(int64_t d);
-  // Interleaves the cells of nodes [begin, end).
-  void InterleaveTables(const double* table, const double* level, int64_t begin, int64_t end);
+  // Interleaves the cells of nodes [begin, end); returns whether all their values are finite.
+  bool InterleaveTables(const double* table, const double* level, int64_t begin, int64_t end);
+  // Whether every part's cells are finite (read once every part is done).
+  bool CellsFinite() const;
 
   const Problem& problem_;
   bool eligible_ = false;
@@ -97,6 +99,7 @@ class NdShift {
   std::vector<double> least_increment_, most_increment_;
   std::vector<uint8_t> interior_;
   int64_t interleave_parts_ = 0, interleave_nodes_ = 0;  // parts of InterleaveTables, their size
+  std::vector<uint8_t> part_finite_;                     // per part: its cells' values finite
   // The model's answers, per combination d: next state i of input c at next_[(d * dims + i) * nu
   // + c], cost and feasibility at d * nu + c; kept from Ask to SettlePart.
   std::vector<double> labels_;

@@ -46,6 +46,9 @@ struct NdShiftInputs {
   // entry's `outside` is <= 0: where x + both lie on the continuous axis, no pair leaves the grid.
   double least_increment = 0.0, most_increment = 0.0;
   bool interior = false;
+  // Every value of the stage's cells is finite (no corner of the interpolation needs its weight
+  // tested: see nd_shift_kernel.cpp).
+  bool finite = false;
 };
 
 // The plain rule's minimum (PlainMinimum over pairs 0 .. count - 1) and the level-set rule's

@@ -18,6 +18,9 @@ struct UniformKernelStage {
   // J[0], J[1], J[1], J[2], ..., J[last - 1], J[last]: each cell's two values side by side, so
   // that a lane reads them with one load.
   const double* cell_pairs = nullptr;
+  // No value of J is infinite, NaN or -0: the interpolation need not test its weights (see
+  // uniform_kernel.cpp).
+  bool plain_cells = false;
   double infeasible = 0.0;
   bool nearest = false;
   bool line = false;  // the boundary lines apply: cells touching them are deferred

@@ -6,6 +6,7 @@
 // general line interpolation.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -59,9 +60,15 @@ class UniformMinimizer1D {
         cell_pairs_[2 * static_cast<std::size_t>(i)] = table[i];
         cell_pairs_[2 * static_cast<std::size_t>(i) + 1] = table[i + 1];
       }
+      plain_cells_ = true;
+      for (int i = 0; i <= kernel_.last; ++i) {
+        plain_cells_ =
+            plain_cells_ && std::isfinite(table[i]) && !(table[i] == 0.0 && std::signbit(table[i]));
+      }
       paired_table_ = table;
       paired_stage_ = k_next;
     }
+    kernel_.plain_cells = plain_cells_;
     kernel_.cell_pairs = cell_pairs_.data();
     kernel_.line = line != nullptr;
     kernel_.line_lower = line != nullptr ? line->lower : 0.0;
@@ -140,6 +147,7 @@ class UniformMinimizer1D {
   std::vector<double> cell_pairs_;
   const double* paired_table_ = nullptr;
   int paired_stage_ = -1;
+  bool plain_cells_ = false;  // of the paired table (UniformKernelStage::plain_cells)
   mutable std::vector<double> values_;
   mutable std::vector<uint8_t> deferred_;
 };
