@@ -273,6 +273,52 @@ TEST(Consistency, FastPathEqualsTheGeneralCodeBitwise) {
   }
 }
 
+namespace {
+
+// x_next = x + u with the states, inputs and sums binary fractions (steps of 1/8): every next
+// state lies exactly on a node, so the interpolation's other corner has weight 0, and at the
+// edge of the feasible set that corner's cost-to-go is +inf (its product with the weight, NaN).
+class OnTheNodesModel final : public dp::Model {
+ public:
+  int num_states() const override { return 1; }
+  int num_inputs() const override { return 1; }
+  void Evaluate(const dp::Stage&, const dp::PairSet& p) const override {
+    for (int64_t i = 0; i < p.size; ++i) {
+      p.x_next[0][i] = p.x[0][i] + p.u[0][i];
+      p.cost[i] = (p.u[0][i] - 0.25) * (p.u[0][i] - 0.25);
+    }
+  }
+};
+
+}  // namespace
+
+// The kernels leave a corner's weight untested only where the tables are finite; with +inf in
+// them, a node whose every input lands on the last feasible node is feasible, as in the general
+// code (the +50 penalty runs the untested variant).
+TEST(Consistency, AnInfiniteCornerOfZeroWeightStaysOutOfTheFastPath) {
+  dp::Problem p;
+  p.model = std::make_shared<OnTheNodesModel>();
+  p.grid = dp::StateGrid({dp::Axis::Uniform(0.0, 1.0, 9)}, {"x"});
+  p.inputs = dp::InputGrid({dp::Input::Continuous("u", dp::Axis::Uniform(-0.25, 0.25, 5))});
+  p.num_stages = 4;
+  p.h = 1.0;
+  p.final_lower = Eigen::VectorXd::Constant(1, 0.5);
+  p.final_upper = Eigen::VectorXd::Constant(1, 0.5);
+  p.initial_state = Eigen::VectorXd::Constant(1, 1.0);
+  for (double infeasible : {static_cast<double>(INFINITY), 50.0}) {
+    SCOPED_TRACE(infeasible);
+    dp::Options fast;
+    fast.infeasible_cost = infeasible;
+    fast.store_cost_to_go = true;
+    fast.forward = dp::ForwardMode::kReoptimize;
+    const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
+    ASSERT_TRUE(a.ok()) << a.message;
+    // From x = 1 (node 8) at stage 2, u = -0.25 is the one input to a finite node of J_3, its
+    // last, 0.75; then u = -0.25 to 0.5: (-0.25 - 0.25)^2 twice.
+    EXPECT_EQ(a.cost_to_go->stage(2)[8], 0.5);
+  }
+}
+
 TEST(Consistency, AShiftModelIsNotEvaluatedWhereItOffersItsIncrements) {
   // Where the model offers its increments the backward sweep does not call Evaluate: at a third
   // of the stages it does not offer them, and the last stage (toward the terminal cost) and the
