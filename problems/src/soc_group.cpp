@@ -15,6 +15,7 @@ namespace {
 
 using Vec = double __attribute__((vector_size(32)));
 using Mask = int64_t __attribute__((vector_size(32)));
+using Bytes4 = uint8_t __attribute__((vector_size(4)));
 
 inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
 
@@ -71,12 +72,13 @@ DPEM_SIMD_CLONES void Group(const GroupConstants& g, const double* __restrict po
     const Vec soc_rate = (current < zero ? eta * current : current) * minus_inverse_capacity;
     const Vec next = soc + h * soc_rate;
     std::memcpy(soc_next + j, &next, sizeof next);
-    // Little endian: lane l's flag is byte l of the word.
-    uint32_t word;
+    // Little endian: lane l's flag is byte l of the word. The lanes narrowed to bytes in the
+    // vector (one instruction with AVX-512, a few shuffles with AVX2): the four extractions,
+    // shifts and ors of the lanes one by one were half of this loop's time.
+    const Bytes4 flags = __builtin_convertvector(ok & 1, Bytes4);
+    uint32_t word, lanes;
     std::memcpy(&word, ok_in + j, sizeof word);
-    const uint32_t lanes =
-        static_cast<uint32_t>(ok[0] & 1) | static_cast<uint32_t>(ok[1] & 1) << 8 |
-        static_cast<uint32_t>(ok[2] & 1) << 16 | static_cast<uint32_t>(ok[3] & 1) << 24;
+    std::memcpy(&lanes, &flags, sizeof lanes);
     word &= lanes;
     std::memcpy(feasible + j, &word, sizeof word);
   }

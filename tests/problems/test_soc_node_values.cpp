@@ -3,6 +3,7 @@
 // of the same model computing them per state group itself (a caller that gives no node values).
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -118,4 +119,88 @@ TEST(SocNodeValues, SeriesAndPowerSplitTableBatteriesAreBitwiseUnchanged) {
   split.battery.modules_in_series = 40;
   CheckProblem(pr::PowerSplitProblem(split).Build(models::BuiltinCycle("jp1015"), {101, 11}),
                false);
+}
+
+// The table battery's pairs are answered four at a time (problems/src/soc_group.cpp, in SIMD
+// lanes) and, alone, one at a time (its scalar form): with current limits tight enough that
+// neighbouring inputs differ in feasibility, each pair's answer must be the same bytes both ways.
+TEST(SocNodeValues, TheTableBatteryAnswersAPairInAGroupAsItAnswersItAlone) {
+  if (!std::filesystem::exists(ModuleTable())) GTEST_SKIP() << "reference data absent";
+  pr::ParallelHevParams params;
+  params.battery.model = "table";
+  params.battery.table = ModuleTable().string();
+  params.battery.modules_in_series = 40;
+  params.battery.max_discharge_current = 40.0;
+  params.battery.max_charge_current = 25.0;
+  const dp::Problem p =
+      pr::ParallelHevProblem(params).Build(models::BuiltinCycle("ece15"), {101, 61});
+  const dp::Model& model = *p.model;
+  const int64_t nu = p.inputs.num_combinations();
+  const auto n = static_cast<std::size_t>(nu);
+  std::vector<std::vector<double>> u(static_cast<std::size_t>(p.inputs.dims()),
+                                     std::vector<double>(n));
+  std::vector<const double*> u_all;
+  for (int64_t c = 0; c < nu; ++c) {
+    std::vector<double> values(u.size());
+    p.inputs.CombinationValues(c, values.data());
+    for (std::size_t j = 0; j < u.size(); ++j) u[j][static_cast<std::size_t>(c)] = values[j];
+  }
+  for (const auto& column : u) u_all.push_back(column.data());
+  std::vector<int32_t> index(n);
+  for (std::size_t c = 0; c < n; ++c) index[c] = static_cast<int32_t>(c);
+  std::vector<double> stage_values(static_cast<std::size_t>(model.num_stage_values()) * n);
+  int mixed_groups = 0;
+  for (int k = 0; k < p.num_stages; k += 7) {
+    const dp::Stage stage = p.StageAt(k);
+    model.PrepareStage(stage, dp::InputSet{nu, u_all.data()}, stage_values.data());
+    for (double soc : {0.45, 0.6, 0.71}) {
+      // All inputs as one group of pairs.
+      std::vector<double> x(n, soc), next(n), cost(n);
+      std::vector<uint8_t> feasible(n, 1);
+      const double* x_ptr = x.data();
+      double* next_ptr = next.data();
+      dp::PairSet all;
+      all.size = nu;
+      all.num_set_states = 1;
+      all.num_set_inputs = nu;
+      all.x = &x_ptr;
+      all.u = u_all.data();
+      all.input_index = index.data();
+      all.stage_values = stage_values.data();
+      all.stage_values_stride = nu;
+      all.x_next = &next_ptr;
+      all.cost = cost.data();
+      all.feasible = feasible.data();
+      model.Evaluate(stage, all);
+      for (std::size_t g = 0; g + 4 <= n; g += 4) {
+        const int on = feasible[g] + feasible[g + 1] + feasible[g + 2] + feasible[g + 3];
+        mixed_groups += on > 0 && on < 4 ? 1 : 0;
+      }
+      // Each input alone.
+      for (int64_t c = 0; c < nu; ++c) {
+        const auto i = static_cast<std::size_t>(c);
+        std::vector<const double*> u_one;
+        for (const auto& column : u) u_one.push_back(column.data() + i);
+        double one_next = 0.0, one_cost = 0.0;
+        double* one_next_ptr = &one_next;
+        uint8_t one_feasible = 1;
+        dp::PairSet one = all;
+        one.size = 1;
+        one.num_set_inputs = 1;
+        one.u = u_one.data();
+        one.input_index = index.data() + i;
+        one.x_next = &one_next_ptr;
+        one.cost = &one_cost;
+        one.feasible = &one_feasible;
+        model.Evaluate(stage, one);
+        ASSERT_EQ(one_feasible, feasible[i]) << "stage " << k << ", SOC " << soc << ", input " << c;
+        if (one_feasible == 0) continue;
+        ASSERT_EQ(std::memcmp(&one_next, &next[i], sizeof one_next), 0)
+            << "stage " << k << ", SOC " << soc << ", input " << c;
+        ASSERT_EQ(std::memcmp(&one_cost, &cost[i], sizeof one_cost), 0)
+            << "stage " << k << ", SOC " << soc << ", input " << c;
+      }
+    }
+  }
+  EXPECT_GT(mixed_groups, 10);  // groups whose lanes differ: the lanes' order is tested
 }
