@@ -238,6 +238,11 @@ double KernelWithRulesSeconds(const dp::Problem& problem, int threads) {
       cell_pairs[2 * static_cast<std::size_t>(i)] = next[static_cast<std::size_t>(i)];
       cell_pairs[2 * static_cast<std::size_t>(i) + 1] = next[static_cast<std::size_t>(i) + 1];
     }
+    // The kernel's variant as the solver chooses it: no weight tests where the table is finite
+    // and has no -0 (UniformKernelStage::plain_cells).
+    st.plain_cells = std::all_of(next.begin(), next.end(), [](double v) {
+      return std::isfinite(v) && !(v == 0.0 && std::signbit(v));
+    });
     double* out = current.data();
 #pragma omp parallel num_threads(threads)
     {
