@@ -193,38 +193,36 @@ DPEM_KERNEL(ShiftLineCells, true, false, true, true)
 DPEM_KERNEL(ShiftLineNearest, true, true, true, false)
 #undef DPEM_KERNEL
 
+// A rule variant's kernels, evaluated next states or increments, and the stage's choice among
+// them.
+using KernelFn = UniformKernelResult (*)(const UniformKernelStage&, double, const double*,
+                                         const double*, const uint8_t*, int64_t, double*, uint8_t*);
+struct Variants {
+  KernelFn line_nearest, line_cells, line, nearest, plain_cells, plain;
+};
+constexpr Variants kEvaluated{KernelLineNearest, KernelLineCells,  KernelLine,
+                              KernelNearest,     KernelPlainCells, KernelPlain};
+constexpr Variants kShifted{ShiftLineNearest, ShiftLineCells,  ShiftLine,
+                            ShiftNearest,     ShiftPlainCells, ShiftPlain};
+
+KernelFn Choose(const Variants& v, const UniformKernelStage& stage) {
+  if (stage.line) return stage.nearest ? v.line_nearest : stage.plain_cells ? v.line_cells : v.line;
+  return stage.nearest ? v.nearest : stage.plain_cells ? v.plain_cells : v.plain;
+}
+
 }  // namespace
 
 UniformKernelResult UniformValues(const UniformKernelStage& stage, const double* x_next,
                                   const double* cost, const uint8_t* feasible, int64_t count,
                                   double* values, uint8_t* deferred) {
-  const double x0 = 0.0;
-  const double* x = x_next;
-  uint8_t* d = deferred;
-  if (stage.line) {
-    if (stage.nearest) return KernelLineNearest(stage, x0, x, cost, feasible, count, values, d);
-    if (stage.plain_cells) return KernelLineCells(stage, x0, x, cost, feasible, count, values, d);
-    return KernelLine(stage, x0, x, cost, feasible, count, values, d);
-  }
-  if (stage.nearest) return KernelNearest(stage, x0, x, cost, feasible, count, values, d);
-  if (stage.plain_cells) return KernelPlainCells(stage, x0, x, cost, feasible, count, values, d);
-  return KernelPlain(stage, x0, x, cost, feasible, count, values, d);
+  return Choose(kEvaluated, stage)(stage, 0.0, x_next, cost, feasible, count, values, deferred);
 }
 
 UniformKernelResult UniformShiftValues(const UniformKernelStage& stage, double x,
                                        const double* increment, const double* cost,
                                        const uint8_t* feasible, int64_t count, double* values,
                                        uint8_t* deferred) {
-  const double* in = increment;
-  uint8_t* d = deferred;
-  if (stage.line) {
-    if (stage.nearest) return ShiftLineNearest(stage, x, in, cost, feasible, count, values, d);
-    if (stage.plain_cells) return ShiftLineCells(stage, x, in, cost, feasible, count, values, d);
-    return ShiftLine(stage, x, in, cost, feasible, count, values, d);
-  }
-  if (stage.nearest) return ShiftNearest(stage, x, in, cost, feasible, count, values, d);
-  if (stage.plain_cells) return ShiftPlainCells(stage, x, in, cost, feasible, count, values, d);
-  return ShiftPlain(stage, x, in, cost, feasible, count, values, d);
+  return Choose(kShifted, stage)(stage, x, increment, cost, feasible, count, values, deferred);
 }
 
 }  // namespace dpem::dp::detail

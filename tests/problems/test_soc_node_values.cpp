@@ -49,6 +49,15 @@ std::filesystem::path ModuleTable() {
   return models::DataFile("components/battery_nimh6_module_ocv_r.csv");
 }
 
+// The parallel HEV with the reference data's NiMH module table, 40 modules in series.
+pr::ParallelHevParams TableBatteryHev() {
+  pr::ParallelHevParams params;
+  params.battery.model = "table";
+  params.battery.table = ModuleTable().string();
+  params.battery.modules_in_series = 40;
+  return params;
+}
+
 void ExpectIdentical(const dp::Solution& a, const dp::Solution& b) {
   ASSERT_TRUE(a.ok()) << a.message;
   ASSERT_TRUE(b.ok()) << b.message;
@@ -92,10 +101,7 @@ void CheckProblem(const dp::Problem& with, bool scalar_too) {
 
 TEST(SocNodeValues, ParallelHevTableBatteryIsBitwiseUnchanged) {
   if (!std::filesystem::exists(ModuleTable())) GTEST_SKIP() << "reference data absent";
-  pr::ParallelHevParams params;
-  params.battery.model = "table";
-  params.battery.table = ModuleTable().string();
-  params.battery.modules_in_series = 40;
+  pr::ParallelHevParams params = TableBatteryHev();
   const models::Cycle cycle = models::BuiltinCycle("ece15");
   CheckProblem(pr::ParallelHevProblem(params).Build(cycle, {101, 21}), true);
   params.engine_state = true;  // two states: the node values are the SOC's all the same
@@ -126,10 +132,7 @@ TEST(SocNodeValues, SeriesAndPowerSplitTableBatteriesAreBitwiseUnchanged) {
 // neighbouring inputs differ in feasibility, each pair's answer must be the same bytes both ways.
 TEST(SocNodeValues, TheTableBatteryAnswersAPairInAGroupAsItAnswersItAlone) {
   if (!std::filesystem::exists(ModuleTable())) GTEST_SKIP() << "reference data absent";
-  pr::ParallelHevParams params;
-  params.battery.model = "table";
-  params.battery.table = ModuleTable().string();
-  params.battery.modules_in_series = 40;
+  pr::ParallelHevParams params = TableBatteryHev();
   params.battery.max_discharge_current = 40.0;
   params.battery.max_charge_current = 25.0;
   const dp::Problem p =
