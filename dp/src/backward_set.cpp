@@ -89,12 +89,14 @@ int64_t OwnPoints(const Problem& problem, const Options& options) {
 }
 
 // Nodes per chunk of a stage on the discrete-shift path (NdShift), whose nodes need no per-pair
-// arrays: a few thousand pairs (microseconds), so that the threads finish a stage within a chunk
-// of each other; a multiple of 8 nodes where it can be, so that two threads' chunks share fewer
-// cache lines of the tables they write. Options::block_pairs, where smaller, lets the tests cut
-// a stage into many.
+// arrays: up to 8192 pairs (about 10 microseconds), so that the threads finish a stage within a
+// chunk of each other; a multiple of 8 nodes where it can be, so that two threads' chunks share
+// fewer cache lines of the tables they write. Options::block_pairs, where smaller, lets the
+// tests cut a stage into many. (2048 pairs, the chunks' claims and set-up cost more than the
+// threads' uneven ends: 3 states on 2 threads took 0.42 to 0.48 s against 0.40 to 0.41 s, and
+// 4096 or 16384 pairs were in between.)
 int64_t NdShiftChunk(const Options& options, int64_t nu) {
-  const int64_t nodes = std::max<int64_t>(1, std::min<int64_t>(options.block_pairs, 2048) / nu);
+  const int64_t nodes = std::max<int64_t>(1, std::min<int64_t>(options.block_pairs, 8192) / nu);
   return nodes >= 8 ? nodes / 8 * 8 : nodes;
 }
 
