@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "detail/finite_values.hpp"
 #include "detail/uniform_kernel.hpp"  // dp's internal fast-path kernel
 #include "dpem/dp/simd_clones.hpp"
 #include "grid_inputs.hpp"
@@ -240,9 +241,8 @@ double KernelWithRulesSeconds(const dp::Problem& problem, int threads) {
     }
     // The kernel's variant as the solver chooses it: no weight tests where the table is finite
     // and has no -0 (UniformKernelStage::plain_cells).
-    st.plain_cells = std::all_of(next.begin(), next.end(), [](double v) {
-      return std::isfinite(v) && !(v == 0.0 && std::signbit(v));
-    });
+    st.plain_cells =
+        dp::detail::AllFiniteAndNoNegativeZero(next.data(), static_cast<int64_t>(next.size()));
     double* out = current.data();
 #pragma omp parallel num_threads(threads)
     {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "detail/finite_values.hpp"
 #include "detail/pair_rules.hpp"
 
 namespace dpem::dp::detail {
@@ -248,25 +249,22 @@ bool NdShift::InterleaveTables(const double* table, const double* level, int64_t
   // Only nodes that start a cell along the continuous axis are read.
   end = std::min(end, problem_.grid.num_nodes() - stride);
   double* out = cells_begin_;
-  // v - v is 0 for a finite v and NaN otherwise: the sum stays 0 iff every value is finite.
-  double zero_if_finite = 0.0;
   if (level_set_) {
     for (int64_t b = begin; b < end; ++b) {
       out[4 * b] = table[b];
       out[4 * b + 1] = table[b + stride];
       out[4 * b + 2] = level[b];
       out[4 * b + 3] = level[b + stride];
-      zero_if_finite += (table[b] - table[b]) + (table[b + stride] - table[b + stride]) +
-                        (level[b] - level[b]) + (level[b + stride] - level[b + stride]);
     }
   } else {
     for (int64_t b = begin; b < end; ++b) {
       out[2 * b] = table[b];
       out[2 * b + 1] = table[b + stride];
-      zero_if_finite += (table[b] - table[b]) + (table[b + stride] - table[b + stride]);
     }
   }
-  return zero_if_finite == 0.0;
+  // The values the range read, and those between them: a superset, still of this table.
+  const int64_t read = end > begin ? end - begin + stride : 0;
+  return AllFinite(table + begin, read) && (!level_set_ || AllFinite(level + begin, read));
 }
 
 NdShiftInputs NdShift::InputsOf(int64_t node) const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "detail/bilinear_kernel.hpp"
+#include "detail/finite_values.hpp"
 #include "detail/nd_kernel.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
@@ -190,13 +191,8 @@ class NdMinimizer {
     void Fill(const StateGrid& grid, const double* table, const double* level) {
       const int n0 = grid.axis(0).size(), n1 = grid.axis(1).size();
       const int record = level != nullptr ? 8 : 4;
-      // v - v is 0 for a finite v and NaN for an infinite or NaN one; the sum is 0 iff all are.
-      double zero_if_finite = 0.0;
-      for (int64_t b = 0; b < int64_t{n0} * n1; ++b) {
-        zero_if_finite += table[b] - table[b];
-        if (level != nullptr) zero_if_finite += level[b] - level[b];
-      }
-      finite_ = zero_if_finite == 0.0;
+      const int64_t nodes = int64_t{n0} * n1;
+      finite_ = AllFinite(table, nodes) && (level == nullptr || AllFinite(level, nodes));
       for (int i1 = 0; i1 + 1 < n1; ++i1) {
         for (int i0 = 0; i0 + 1 < n0; ++i0) {
           const int64_t b = i0 + int64_t{i1} * n0;

@@ -6,10 +6,10 @@
 // general line interpolation.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "detail/finite_values.hpp"
 #include "detail/line_stage.hpp"
 #include "detail/uniform_kernel.hpp"
 #include "dpem/dp/axis.hpp"
@@ -60,11 +60,7 @@ class UniformMinimizer1D {
         cell_pairs_[2 * static_cast<std::size_t>(i)] = table[i];
         cell_pairs_[2 * static_cast<std::size_t>(i) + 1] = table[i + 1];
       }
-      plain_cells_ = true;
-      for (int i = 0; i <= kernel_.last; ++i) {
-        plain_cells_ =
-            plain_cells_ && std::isfinite(table[i]) && !(table[i] == 0.0 && std::signbit(table[i]));
-      }
+      plain_cells_ = AllFiniteAndNoNegativeZero(table, kernel_.last + 1);
       paired_table_ = table;
       paired_stage_ = k_next;
     }
