@@ -134,12 +134,15 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
                   StageTables::ExchangeBytes(problem, options) +
                   StageRows::BytesFor(problem, options);
   if (options.boundary == Boundary::kLine) f.table_bytes += (problem.num_stages + 1) * 6 * 8;
-  f.workspace_bytes = threads * (Workspace::Bytes(problem, f.states_per_block, capacity) +
-                                 NdMinimizer::CellBytes(problem, options)) +
-                      InputTable::Bytes(problem, capacity) +
-                      (options.boundary == Boundary::kLine ? LineSearch::Bytes(problem) : 0) +
-                      (problem.grid.dims() == 1 && options.fast_paths ? nu * 17 : 0) +  // shifts
-                      NdShift::Bytes(problem, options);
+  f.workspace_bytes =
+      threads * (Workspace::Bytes(problem, f.states_per_block, capacity) +
+                 NdMinimizer::CellBytes(problem, options)) +
+      InputTable::Bytes(problem, capacity) +
+      (options.boundary == Boundary::kLine ? LineSearch::Bytes(problem) : 0) +
+      (problem.grid.dims() == 1 && options.fast_paths && options.boundary != Boundary::kLevelSet
+           ? nu * 17
+           : 0) +  // shifts
+      NdShift::Bytes(problem, options);
   return f;
 }
 
@@ -188,8 +191,10 @@ BackwardResult BackwardSet(const Problem& problem, const Options& options, int t
   }
   const StagePoints& stage_points = tables.points();
   // A shift model's stage (Model::StateIncrement): the increments, costs and feasibility of all
-  // combinations, shared by the threads; the fast path then needs no Evaluate.
-  const bool shift_capable = dims == 1 && options.fast_paths;
+  // combinations, shared by the threads; the fast path then needs no Evaluate. (With the level
+  // set, NdShift asks for them.)
+  const bool shift_capable =
+      dims == 1 && options.fast_paths && options.boundary != Boundary::kLevelSet;
   std::vector<double> shift_increment(shift_capable ? static_cast<std::size_t>(nu) : 0);
   std::vector<double> shift_cost(shift_increment.size());
   std::vector<uint8_t> shift_feasible(shift_increment.size());

@@ -15,10 +15,14 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Whether the path suits the problem: one continuous state on a uniform axis, the others
-// discrete, no boundary line (whose cells need the general interpolation).
+// discrete, no boundary line (whose cells need the general interpolation). One state alone takes
+// the path with the level set only: without it, the 1-state kernel (uniform_kernel.hpp) serves.
 bool Suits(const Problem& problem, const Options& options, int* continuous) {
   const StateGrid& grid = problem.grid;
-  if (!options.fast_paths || grid.dims() < 2 || options.boundary == Boundary::kLine) return false;
+  if (!options.fast_paths || options.boundary == Boundary::kLine) return false;
+  if (grid.dims() < 1 || (grid.dims() == 1 && options.boundary != Boundary::kLevelSet)) {
+    return false;
+  }
   if (grid.num_nodes() >= std::numeric_limits<int32_t>::max() / 2) return false;
   int found = -1;
   for (int i = 0; i < grid.dims(); ++i) {
@@ -161,10 +165,15 @@ bool NdShift::Ask(const Model& model, const Stage& stage, const InputTable& inpu
     const std::size_t offset = static_cast<std::size_t>(d * nu_);
     uint8_t* feasible = feasible_.data() + offset;
     std::fill_n(feasible, nu_, uint8_t{1});
-    if (!model.StateShift(stage, inputs.combinations(), inputs.stage_values(), labels_.data(),
-                          next_ptrs_.data() + d * grid.dims(), cost_.data() + offset, feasible)) {
-      return false;
-    }
+    double* const* next = next_ptrs_.data() + d * grid.dims();
+    // With no discrete state, a shift is an increment (Model::StateIncrement's contract).
+    const bool offered =
+        discrete_.empty()
+            ? model.StateIncrement(stage, inputs.combinations(), inputs.stage_values(), next[0],
+                                   cost_.data() + offset, feasible)
+            : model.StateShift(stage, inputs.combinations(), inputs.stage_values(), labels_.data(),
+                               next, cost_.data() + offset, feasible);
+    if (!offered) return false;
   }
   if (!level_set_) {
     kernel_.lower = problem_.LowerBound(k_next, continuous_) - tol;

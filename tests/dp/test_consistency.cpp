@@ -241,11 +241,13 @@ TEST(Consistency, StoredTablesAgreeWithTheInitialCostToGo) {
 
 TEST(Consistency, FastPathEqualsTheGeneralCodeBitwise) {
   // One state on a uniform axis takes the specialized kernel; fast_paths = false the general
-  // code. Every variant of the rules: plain and boundary line, linear and nearest, +inf and a
-  // penalty, per-stage bounds.
-  // With a shift model (Model::StateIncrement), the fast path computes the next states itself.
+  // code. Every variant of the rules: plain, boundary line and level set, linear and nearest,
+  // +inf and a penalty, per-stage bounds.
+  // With a shift model (Model::StateIncrement), the fast path computes the next states itself;
+  // with the level set, a shift model's stages take the discrete-shift path (no labels), the
+  // others the N-dimensional kernel.
   for (bool shift : {false, true}) {
-    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLine}) {
+    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLine, dp::Boundary::kLevelSet}) {
       for (auto interpolation : {dp::Interpolation::kLinear, dp::Interpolation::kNearest}) {
         for (double infeasible : {static_cast<double>(INFINITY), 50.0}) {
           dp::testing::SocProblem soc;
@@ -319,24 +321,61 @@ TEST(Consistency, AnInfiniteCornerOfZeroWeightStaysOutOfTheFastPath) {
   }
 }
 
+TEST(Consistency, OneStateOnAnUnevenAxisTakesTheNdKernelBitwise) {
+  // A non-uniform axis is not the 1-state kernel's: the N-dimensional kernel serves it, with
+  // every rule, against the general code and two threads.
+  dp::testing::SocProblem soc;
+  soc.box_width = 0.05;
+  dp::Problem p = soc.Make(41);
+  std::vector<double> points;
+  for (int n = 0; n < 41; ++n) {
+    const double r = n / 40.0;
+    points.push_back(0.3 + 0.5 * r * (0.5 + 0.5 * r));  // finer toward the lower end
+  }
+  p.grid = dp::StateGrid({dp::Axis::Points(points)}, {"soc"});
+  p.state_upper = Eigen::MatrixXd::Constant(soc.stages + 1, 1, 0.8);
+  p.state_upper(soc.stages / 2, 0) = 0.62;
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    for (auto interpolation : {dp::Interpolation::kLinear, dp::Interpolation::kNearest}) {
+      for (double infeasible : {static_cast<double>(INFINITY), 50.0}) {
+        SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(interpolation) + " " +
+                     std::to_string(infeasible));
+        dp::Options fast;
+        fast.boundary = boundary;
+        fast.interpolation = interpolation;
+        fast.infeasible_cost = infeasible;
+        fast.store_cost_to_go = true;
+        fast.forward = dp::ForwardMode::kReoptimize;
+        const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
+        EXPECT_TRUE(a.ok()) << a.message;
+      }
+    }
+  }
+}
+
 TEST(Consistency, AShiftModelIsNotEvaluatedWhereItOffersItsIncrements) {
   // Where the model offers its increments the backward sweep does not call Evaluate: at a third
   // of the stages it does not offer them, and the last stage (toward the terminal cost) and the
   // forward run always evaluate.
   dp::testing::SocProblem soc;
   soc.box_width = 0.05;
-  auto evaluated = [&](bool shift) {
-    soc.offers_increment = shift;
-    const dp::Problem p = soc.Make(41);
-    dp::Options o;
-    o.num_threads = 1;
-    EXPECT_TRUE(dp::Solve(p, o).ok());
-    return static_cast<const dp::testing::SocModel&>(*p.model).evaluated_pairs.load();
-  };
-  const int64_t all = evaluated(false), some = evaluated(true);
-  const int64_t per_stage = 41 * soc.input_points;
-  const int64_t offered = (soc.stages - 1) - (soc.stages - 1 + 2) / 3;  // k = 0..N-2, k % 3 != 0
-  EXPECT_EQ(all - some, offered * per_stage);
+  // The same with the level set, whose shift stages take the discrete-shift path.
+  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
+    SCOPED_TRACE(dp::ToString(boundary));
+    auto evaluated = [&](bool shift) {
+      soc.offers_increment = shift;
+      const dp::Problem p = soc.Make(41);
+      dp::Options o;
+      o.num_threads = 1;
+      o.boundary = boundary;
+      EXPECT_TRUE(dp::Solve(p, o).ok());
+      return static_cast<const dp::testing::SocModel&>(*p.model).evaluated_pairs.load();
+    };
+    const int64_t all = evaluated(false), some = evaluated(true);
+    const int64_t per_stage = 41 * soc.input_points;
+    const int64_t offered = (soc.stages - 1) - (soc.stages - 1 + 2) / 3;  // k = 0..N-2, k % 3 != 0
+    EXPECT_EQ(all - some, offered * per_stage);
+  }
 }
 
 TEST(Consistency, NodeValuesGiveTheResultsOfPerPairWorkBitwise) {

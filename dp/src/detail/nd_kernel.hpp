@@ -1,4 +1,4 @@
-// The N-dimensional kernel (2 to 4 states) of the general, non-shift path: for a block of pairs,
+// The N-dimensional kernel (1 to 4 states) of the general, non-shift path: for a block of pairs,
 // the value of each pair (stage cost plus the cost-to-go at its next state) and, for the level
 // set, V at its next state, from one location of the next state in the grid. It performs the
 // operations of Arrival::PairValue and LevelArrival::At (through the shared rules of

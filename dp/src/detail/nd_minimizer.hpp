@@ -1,7 +1,8 @@
-// The N-dimensional fast path of the node minimum (2 to 4 states, any axes, plain rule or level
-// set, before the last stage): the pair values come from the kernel of nd_kernel.hpp, the choice
-// among them from NodeMinimizer's shared rules. The last stage (terminal cost function or table,
-// the final box or the exact distance to it) stays with the general code.
+// The N-dimensional fast path of the node minimum (1 to 4 states, any axes, plain rule or level
+// set, before the last stage; one state where the 1-state kernel does not serve it: the level
+// set, or an axis that is not uniform): the pair values come from the kernel of nd_kernel.hpp, the
+// choice among them from NodeMinimizer's shared rules. The last stage (terminal cost function or
+// table, the final box or the exact distance to it) stays with the general code.
 #pragma once
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "detail/bilinear_kernel.hpp"
 #include "detail/finite_values.hpp"
 #include "detail/nd_kernel.hpp"
+#include "detail/uniform_minimizer_1d.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
 
@@ -23,8 +25,9 @@ class NdMinimizer {
   NdMinimizer(const Problem& problem, const Options& options)
       : problem_(&problem),
         level_set_(options.boundary == Boundary::kLevelSet),
-        eligible_(options.fast_paths && problem.grid.dims() >= 2 &&
-                  problem.grid.dims() <= kMaxKernelDims && options.boundary != Boundary::kLine) {
+        eligible_(options.fast_paths && problem.grid.dims() >= 1 &&
+                  problem.grid.dims() <= kMaxKernelDims && options.boundary != Boundary::kLine &&
+                  !UniformMinimizer1D::Serves(problem, options)) {
     if (!eligible_) return;
     const StateGrid& grid = problem.grid;
     stage_.dims = grid.dims();

@@ -1,6 +1,6 @@
 // The fast path for shift models with discrete states (Model::StateShift): one continuous state
 // on a uniform axis beside discrete ones (the parallel HEV's SOC with the engine flag and the
-// previous gear). Once per stage, from one thread, it asks the model for the shifts of every
+// previous gear), or alone with the level set (Model::StateIncrement, no labels). Once per stage, from one thread, it asks the model for the shifts of every
 // combination of the discrete states' labels (Ask); then the stage's threads share the rest of
 // the preparation (SettlePart): per combination, settling per input what depends on the labels
 // alone (the model's feasibility and cost, the discrete next labels' nodes, limits and level-set

@@ -26,12 +26,14 @@ class UniformMinimizer1D {
     int64_t index;  // relative to the first pair
   };
 
+  // Whether the path serves `problem` under `options` (at every stage but the last).
+  static bool Serves(const Problem& problem, const Options& options) {
+    return options.fast_paths && problem.grid.dims() == 1 && problem.grid.axis(0).size() >= 2 &&
+           problem.grid.axis(0).is_uniform() && options.boundary != Boundary::kLevelSet;
+  }
+
   UniformMinimizer1D(const Problem& problem, const Options& options)
-      : problem_(&problem),
-        mode_(options.interpolation),
-        eligible_(options.fast_paths && problem.grid.dims() == 1 &&
-                  problem.grid.axis(0).size() >= 2 && problem.grid.axis(0).is_uniform() &&
-                  options.boundary != Boundary::kLevelSet) {
+      : problem_(&problem), mode_(options.interpolation), eligible_(Serves(problem, options)) {
     kernel_.infeasible = options.infeasible_cost;
     kernel_.nearest = options.interpolation == Interpolation::kNearest;
     if (eligible_) {
