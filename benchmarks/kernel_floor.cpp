@@ -229,7 +229,6 @@ double KernelWithRulesSeconds(const dp::Problem& problem, int threads) {
   st.lo = axis.lo();
   st.inverse_step = axis.inverse_step();
   st.last = axis.size() - 1;
-  st.points = axis.points().data();
   st.infeasible = std::numeric_limits<double>::infinity();
   st.cell_pairs = cell_pairs.data();
   const auto start = std::chrono::steady_clock::now();

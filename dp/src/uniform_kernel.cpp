@@ -17,6 +17,7 @@ using Mask = int64_t __attribute__((vector_size(32)));
 using Index = int32_t __attribute__((vector_size(16)));  // converts with one instruction
 using Vec2 = double __attribute__((vector_size(16)));
 using Offset = uint32_t __attribute__((vector_size(16)));
+using Bytes4 = uint8_t __attribute__((vector_size(4)));
 constexpr double kTol = Axis::kEdgeTolerance;
 
 inline __attribute__((always_inline)) Vec Splat(double v) { return Vec{v, v, v, v}; }
@@ -47,7 +48,7 @@ inline double ScalarValue(const UniformKernelStage& st, double x, double c, uint
   }
   bool touches = false;
   if constexpr (kLine) {
-    touches = !on_axis || !(st.points[i] > st.line_lower && st.points[i + 1] < st.line_upper);
+    touches = !on_axis || i < st.first_clear_cell || i > st.last_clear_cell;
   }
   *defer = kLine && usable && touches;
   return usable && on_axis && v < st.infeasible && !touches ? c + v : st.infeasible;
@@ -70,7 +71,8 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
   const Vec zero = Splat(0.0), one = Splat(1.0), half = Splat(0.5);
   const Vec low_tol = Splat(-kTol), high_s = Splat(st.last + kTol);
   const Vec snap_low = Splat(kTol), snap_high = Splat(1.0 - kTol);
-  const Vec line_lower = Splat(st.line_lower), line_upper = Splat(st.line_upper);
+  const Index first_clear = Index{1, 1, 1, 1} * static_cast<int32_t>(st.first_clear_cell);
+  const Index last_clear = Index{1, 1, 1, 1} * static_cast<int32_t>(st.last_clear_cell);
   const Index last_cell = Index{1, 1, 1, 1} * static_cast<int32_t>(st.last - 1);
   // Per lane, the least value so far and its pair (lane l sees pairs j = l mod 4).
   Vec best = Splat(__builtin_inf());  // not the penalty: values above it must compete too
@@ -78,7 +80,6 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   const Vec four = Splat(4.0);
   const double* __restrict cell_pairs = st.cell_pairs;
-  const double* __restrict points = st.points;
   Mask any = Mask{0, 0, 0, 0};
   // Little endian: pair j + l's byte is byte l of the word.
   const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
@@ -127,9 +128,8 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
     }
     Mask touches = Mask{0, 0, 0, 0};
     if constexpr (kLine) {
-      const Vec left = Vec{points[i[0]], points[i[1]], points[i[2]], points[i[3]]};
-      const Vec right = Vec{points[i[0] + 1], points[i[1] + 1], points[i[2] + 1], points[i[3] + 1]};
-      touches = ~on_axis | ~((left > line_lower) & (right < line_upper));
+      const Index outside = (i < first_clear) | (i > last_clear);
+      touches = ~on_axis | __builtin_convertvector(outside, Mask);
     }
     const Mask take = usable & on_axis & (v < infeasible) & ~touches;
     const Vec out = take ? c + v : infeasible;
@@ -141,7 +141,8 @@ inline __attribute__((always_inline)) UniformKernelResult Kernel(
     index += four;
     if constexpr (kLine) {
       const Mask defer = usable & touches;
-      for (int l = 0; l < 4; ++l) deferred[j + l] = defer[l] != 0 ? 1 : 0;
+      const Bytes4 flags = __builtin_convertvector(defer & 1, Bytes4);
+      std::memcpy(deferred + j, &flags, sizeof flags);
       any |= defer;
     }
   }

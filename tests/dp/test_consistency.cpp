@@ -321,6 +321,53 @@ TEST(Consistency, AnInfiniteCornerOfZeroWeightStaysOutOfTheFastPath) {
   }
 }
 
+namespace {
+
+// x_next = x + u, cost u^2 (the QuadraticTransfer problem), offering its increments: next to the
+// lower boundary line, a node's cheapest pairs are its lowest, whose cells touch the line.
+class TransferShiftModel final : public dp::Model {
+ public:
+  int num_states() const override { return 1; }
+  int num_inputs() const override { return 1; }
+  void Evaluate(const dp::Stage&, const dp::PairSet& p) const override {
+    for (int64_t i = 0; i < p.size; ++i) {
+      p.x_next[0][i] = p.x[0][i] + p.u[0][i];
+      p.cost[i] = p.u[0][i] * p.u[0][i];
+    }
+  }
+  bool StateIncrement(const dp::Stage&, const dp::InputSet& inputs, const double*,
+                      double* increment, double* cost, uint8_t* feasible) const override {
+    for (int64_t c = 0; c < inputs.size; ++c) {
+      increment[c] = inputs.u[0][c];
+      cost[c] = inputs.u[0][c] * inputs.u[0][c];
+      feasible[c] = 1;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+// The 1-state kernel leaves out the boundary line's tests at a node only where none of its pairs'
+// cells can touch a line. Grids of every size from 12 to 40 points put the lines at every place
+// in a cell, and short increments (a few cells) put many nodes' pairs just beside a line.
+TEST(Consistency, TheLineKernelIsLeftOutOnlyWhereNoPairTouchesALine) {
+  for (int points = 12; points <= 40; ++points) {
+    SCOPED_TRACE(points);
+    dp::testing::QuadraticTransfer q;
+    q.u_max = 0.15;
+    q.input_points = 31;
+    dp::Problem p = q.Make(points);
+    p.model = std::make_shared<TransferShiftModel>();
+    dp::Options fast;
+    fast.boundary = dp::Boundary::kLine;
+    fast.store_cost_to_go = true;
+    fast.forward = dp::ForwardMode::kReoptimize;
+    const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
+    EXPECT_TRUE(a.ok()) << a.message;
+  }
+}
+
 TEST(Consistency, OneStateOnAnUnevenAxisTakesTheNdKernelBitwise) {
   // A non-uniform axis is not the 1-state kernel's: the N-dimensional kernel serves it, with
   // every rule, against the general code and two threads.

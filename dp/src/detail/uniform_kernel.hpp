@@ -12,9 +12,8 @@ struct UniformKernelStage {
   double lower = 0.0, upper = 0.0;  // bounds of the next stage, tolerance included
   double lo = 0.0;                  // the axis' first point
   double inverse_step = 0.0;
-  int last = 0;                    // the axis' last index
-  const double* points = nullptr;  // the axis' points
-  const double* table = nullptr;   // J of the next stage
+  int last = 0;                   // the axis' last index
+  const double* table = nullptr;  // J of the next stage
   // J[0], J[1], J[1], J[2], ..., J[last - 1], J[last]: each cell's two values side by side, so
   // that a lane reads them with one load.
   const double* cell_pairs = nullptr;
@@ -23,9 +22,24 @@ struct UniformKernelStage {
   bool plain_cells = false;
   double infeasible = 0.0;
   bool nearest = false;
-  bool line = false;  // the boundary lines apply: cells touching them are deferred
-  double line_lower = 0.0, line_upper = 0.0;
+  // The boundary lines apply: cells touching them are deferred. Cell i (points x_i, x_i+1) lies
+  // strictly between the lines, x_i > lower and x_i+1 < upper, exactly for the cells
+  // first_clear_cell <= i <= last_clear_cell, since the points increase (ClearCells).
+  bool line = false;
+  int first_clear_cell = 0, last_clear_cell = -1;
 };
+
+// The cells of `points` (n > 1, increasing) strictly between the lines: first and last, or
+// first > last where none is (NaN lines included).
+inline void ClearCells(const double* points, int n, double lower, double upper, int* first,
+                       int* last) {
+  int f = 0;
+  while (f < n - 1 && !(points[f] > lower)) ++f;
+  int l = n - 2;
+  while (l >= 0 && !(points[l + 1] < upper)) --l;
+  *first = f;
+  *last = l;
+}
 
 struct UniformKernelResult {
   double best;    // the least value

@@ -6,6 +6,8 @@
 // general line interpolation.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -54,7 +56,6 @@ class UniformMinimizer1D {
     kernel_.lo = axis.lo();
     kernel_.inverse_step = axis.inverse_step();
     kernel_.last = axis.size() - 1;
-    kernel_.points = axis.points().data();
     kernel_.table = table;
     // Blocks of one stage share the table: interleave it once per stage and thread.
     if (table != paired_table_ || k_next != paired_stage_) {
@@ -69,8 +70,13 @@ class UniformMinimizer1D {
     kernel_.plain_cells = plain_cells_;
     kernel_.cell_pairs = cell_pairs_.data();
     kernel_.line = line != nullptr;
-    kernel_.line_lower = line != nullptr ? line->lower : 0.0;
-    kernel_.line_upper = line != nullptr ? line->upper : 0.0;
+    if (line != nullptr) {
+      ClearCells(axis.points().data(), axis.size(), line->lower, line->upper,
+                 &kernel_.first_clear_cell, &kernel_.last_clear_cell);
+    }
+    clear_kernel_ = kernel_;
+    clear_kernel_.line = false;
+    range_increment_ = nullptr;
     line_ = line;
     return true;
   }
@@ -94,7 +100,10 @@ class UniformMinimizer1D {
   Result MinimizeShift(double x, const double* increment, const double* cost,
                        const uint8_t* feasible, int64_t count) const {
     Reserve(count);
-    const UniformKernelResult r = UniformShiftValues(kernel_, x, increment, cost, feasible, count,
+    const UniformKernelStage& stage =
+        kernel_.line && ClearOfTheLines(x, increment, cost, feasible, count) ? clear_kernel_
+                                                                             : kernel_;
+    const UniformKernelResult r = UniformShiftValues(stage, x, increment, cost, feasible, count,
                                                      values_.data(), deferred_.data());
     return Finish(
         r, [&](int64_t j) { return x + increment[j]; }, cost, count);
@@ -128,6 +137,41 @@ class UniformMinimizer1D {
     return {best, best_j};
   }
 
+  // Whether no pair of a shift stage from x can touch a boundary line, so that the kernel
+  // without the line's tests gives the same result (it defers nothing): the usable pairs' next
+  // states x + increment lie between those of the least and the largest increment, since the
+  // addition rounds monotonically, and so do their cells, located as the kernel locates them.
+  // A pair that is not usable (infeasible, NaN or infinite cost, NaN next state) is never
+  // deferred. The range of the stage's increments is found once per stage and thread.
+  bool ClearOfTheLines(double x, const double* increment, const double* cost,
+                       const uint8_t* feasible, int64_t count) const {
+    if (increment != range_increment_) {
+      least_increment_ = __builtin_inf();
+      largest_increment_ = -__builtin_inf();
+      for (int64_t j = 0; j < count; ++j) {
+        if (feasible[j] == 0 || !(cost[j] - cost[j] == 0.0) || std::isnan(increment[j])) continue;
+        least_increment_ = std::min(least_increment_, increment[j]);
+        largest_increment_ = std::max(largest_increment_, increment[j]);
+      }
+      range_increment_ = increment;
+    }
+    if (!(least_increment_ <= largest_increment_)) return true;  // no usable pair
+    int first, last;
+    if (!ClearCell(x + least_increment_, &first) || !ClearCell(x + largest_increment_, &last)) {
+      return false;
+    }
+    return first >= kernel_.first_clear_cell && last <= kernel_.last_clear_cell;
+  }
+
+  // The cell of next state y as the kernel finds it; false where y is off the axis.
+  bool ClearCell(double y, int* cell) const {
+    const double s = (y - kernel_.lo) * kernel_.inverse_step;
+    if (!(s >= -Axis::kEdgeTolerance && s <= kernel_.last + Axis::kEdgeTolerance)) return false;
+    const auto i = static_cast<int>(s);
+    *cell = i > kernel_.last - 1 ? kernel_.last - 1 : i;
+    return true;
+  }
+
   double LineAt(double x, double cost) const {
     const double infeasible = kernel_.infeasible;
     const double j = LineValue(problem_->grid.axis(0), *line_, kernel_.table, mode_,
@@ -141,7 +185,11 @@ class UniformMinimizer1D {
   bool eligible_;
   bool active_ = false;
   UniformKernelStage kernel_;
+  UniformKernelStage clear_kernel_;  // kernel_ without the lines' tests
   const LineStage* line_ = nullptr;
+  // ClearOfTheLines' range of the usable increments of the stage's shifts (`range_increment_`).
+  mutable const double* range_increment_ = nullptr;
+  mutable double least_increment_ = 0.0, largest_increment_ = 0.0;
   std::vector<double> cell_pairs_;
   const double* paired_table_ = nullptr;
   int paired_stage_ = -1;
