@@ -82,6 +82,7 @@ set_source_files_properties(dp/test_simd_clones.cpp PROPERTIES
 dpem_add_unoptimized_kernel_tests(dp
   FILTER "-Consistency.NdFastPathEqualsTheGeneralCodeBitwise:LevelSetConvergence.*" KERNELS
   dp/src/uniform_kernel.cpp dp/src/bilinear_kernel.cpp dp/src/nd_shift_kernel.cpp
+  dp/src/linear_level_kernel.cpp
   dp/src/nd_kernel.cpp)
 if(TARGET dpem::models)
   dpem_add_test_folder(models dpem::models Matio::Matio)

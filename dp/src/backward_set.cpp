@@ -19,6 +19,7 @@
 #include "detail/line_search.hpp"
 #include "detail/nd_shift.hpp"
 #include "detail/node_minimizer.hpp"
+#include "detail/one_state_level.hpp"
 #include "detail/point_evaluator.hpp"
 #include "detail/stage_rows.hpp"
 #include "detail/stage_tables.hpp"
@@ -135,8 +136,9 @@ BackwardFootprint EstimateFootprint(const Problem& problem, const Options& optio
                   StageRows::BytesFor(problem, options);
   if (options.boundary == Boundary::kLine) f.table_bytes += (problem.num_stages + 1) * 6 * 8;
   f.workspace_bytes =
-      threads * (Workspace::Bytes(problem, f.states_per_block, capacity) +
-                 NdMinimizer::CellBytes(problem, options)) +
+      threads *
+          (Workspace::Bytes(problem, f.states_per_block, capacity) +
+           NdMinimizer::CellBytes(problem, options) + OneStateLevel::Bytes(problem, options)) +
       InputTable::Bytes(problem, capacity) +
       (options.boundary == Boundary::kLine ? LineSearch::Bytes(problem) : 0) +
       (problem.grid.dims() == 1 && options.fast_paths && options.boundary != Boundary::kLevelSet

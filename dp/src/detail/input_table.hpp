@@ -29,9 +29,9 @@ class InputTable {
  private:
   const Problem& problem_;
   int64_t num_combinations_;
-  std::vector<std::vector<double>> grid_;      // [input][combination]
-  std::vector<std::vector<double>> pattern_;   // [input][pair]
-  std::vector<int32_t> index_;                 // [pair]
+  std::vector<std::vector<double>> grid_;     // [input][combination]
+  std::vector<std::vector<double>> pattern_;  // [input][pair]
+  std::vector<int32_t> index_;                // [pair]
   std::vector<const double*> grid_ptrs_, pattern_ptrs_;
   std::vector<double> stage_values_;
   InputSet combinations_;

@@ -82,7 +82,8 @@ class Interpolator {
     }
     int64_t base = 0;
     if (mode_ == Interpolation::kNearest) {
-      for (int i = 0; i < dims_; ++i) base += (t[i] > 0.5 ? cell[i] + 1 : cell[i]) * grid_->stride(i);
+      for (int i = 0; i < dims_; ++i)
+        base += (t[i] > 0.5 ? cell[i] + 1 : cell[i]) * grid_->stride(i);
       return table_[base];
     }
     double* u = u_.data();

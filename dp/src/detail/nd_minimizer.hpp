@@ -13,6 +13,7 @@
 #include "detail/bilinear_kernel.hpp"
 #include "detail/finite_values.hpp"
 #include "detail/nd_kernel.hpp"
+#include "detail/one_state_level.hpp"
 #include "detail/uniform_minimizer_1d.hpp"
 #include "dpem/dp/options.hpp"
 #include "dpem/dp/problem.hpp"
@@ -27,7 +28,8 @@ class NdMinimizer {
         level_set_(options.boundary == Boundary::kLevelSet),
         eligible_(options.fast_paths && problem.grid.dims() >= 1 &&
                   problem.grid.dims() <= kMaxKernelDims && options.boundary != Boundary::kLine &&
-                  !UniformMinimizer1D::Serves(problem, options)) {
+                  !UniformMinimizer1D::Serves(problem, options)),
+        one_state_level_(problem, options) {
     if (!eligible_) return;
     const StateGrid& grid = problem.grid;
     stage_.dims = grid.dims();
@@ -119,6 +121,7 @@ class NdMinimizer {
         stage_.axes[i].upper = problem_->UpperBound(k_next, i) + tol;
       }
     }
+    if (one_state_level_.serves()) one_state_level_.SetStage(k_next, table, level);
     if (bilinear_) {
       for (int i = 0; i < 2; ++i) {
         bilinear_stage_.lower[i] = stage_.axes[i].lower;
@@ -149,6 +152,13 @@ class NdMinimizer {
                              const uint8_t* feasible, int64_t first, int64_t count) const {
     return detail::BilinearLevel(bilinear_stage_, x_next[0] + first, x_next[1] + first,
                                  cost + first, feasible + first, count);
+  }
+
+  // Whether the stage goes through the 1-state level-set kernel (OneStateLevel).
+  bool one_state_level() const { return active_ && one_state_level_.serves(); }
+  LevelMinimum OneStateLevelMinimum(const double* x_next, const double* cost,
+                                    const uint8_t* feasible, int64_t first, int64_t count) const {
+    return one_state_level_.Minimize(x_next + first, cost + first, feasible + first, count);
   }
 
   // Fills values() (and levels()) for the pairs first .. first + count - 1, as
@@ -226,6 +236,7 @@ class NdMinimizer {
   const double* quads_table_ = nullptr;
   int quads_stage_ = -1;
   NdKernelStage stage_;
+  OneStateLevel one_state_level_;
   mutable int64_t capacity_ = 0;
   mutable std::vector<double> values_, levels_;
   // The kernel's per-pair buffers (NdKernelScratch).

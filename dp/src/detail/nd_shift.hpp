@@ -1,11 +1,12 @@
 // The fast path for shift models with discrete states (Model::StateShift): one continuous state
 // on a uniform axis beside discrete ones (the parallel HEV's SOC with the engine flag and the
-// previous gear), or alone with the level set (Model::StateIncrement, no labels). Once per stage, from one thread, it asks the model for the shifts of every
-// combination of the discrete states' labels (Ask); then the stage's threads share the rest of
-// the preparation (SettlePart): per combination, settling per input what depends on the labels
-// alone (the model's feasibility and cost, the discrete next labels' nodes, limits and level-set
-// distance), and per range of nodes, interleaving the next stage's tables by cell. The nodes then
-// go through nd_shift_kernel.hpp with no Evaluate and no per-pair arrays.
+// previous gear), or alone with the level set (Model::StateIncrement, no labels). Once per stage,
+// from one thread, it asks the model for the shifts of every combination of the discrete states'
+// labels (Ask); then the stage's threads share the rest of the preparation (SettlePart): per
+// combination, settling per input what depends on the labels alone (the model's feasibility and
+// cost, the discrete next labels' nodes, limits and level-set distance), and per range of nodes,
+// interleaving the next stage's tables by cell. The nodes then go through nd_shift_kernel.hpp with
+// no Evaluate and no per-pair arrays.
 #pragma once
 
 #include <cstdint>

@@ -84,6 +84,9 @@ class NodeMinimizer {
   // Minimize on the N-dimensional kernel's pair values: the same rules over the same values.
   NodeResult MinimizeNd(const double* const* x_next, const double* cost, const uint8_t* feasible,
                         int64_t first, int64_t count) const {
+    if (nd_.one_state_level()) {
+      return FromLevel(nd_.OneStateLevelMinimum(x_next[0], cost, feasible, first, count), 0);
+    }
     if (nd_.bilinear()) {
       if (level_set_) return FromLevel(nd_.BilinearLevel(x_next, cost, feasible, first, count), 0);
       return FromPlain(nd_.BilinearPlain(x_next, cost, feasible, first, count), 0);

@@ -1,0 +1,197 @@
+#include "detail/linear_level_kernel.hpp"
+
+#include <cstring>
+
+// The kernels pass vectors only between inlined functions; the ABI note does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+#include "detail/simd_lanes.hpp"
+#include "dpem/dp/simd_clones.hpp"
+
+namespace dpem::dp::detail {
+
+namespace {
+
+using namespace simd;  // NOLINT: the kernel's vocabulary
+
+// Four pairs' next states, costs and feasibility bytes (as one word).
+struct Group {
+  Vec x, cost;
+  uint32_t feasible;
+};
+
+// The pairs p .. p + 3, padded past count with pairs the model broke, whose next state is `pad`
+// (a point of the axis, so that the padding keeps a node interior).
+DPEM_LANES_INLINE Group GroupAt(const double* x, const double* cost, const uint8_t* feasible,
+                                int64_t count, int64_t p, double pad) {
+  Group g;
+  if (p + 4 <= count) {
+    std::memcpy(&g.x, x + p, sizeof g.x);
+    std::memcpy(&g.cost, cost + p, sizeof g.cost);
+    std::memcpy(&g.feasible, feasible + p, sizeof g.feasible);
+    return g;
+  }
+  double a[4] = {pad, pad, pad, pad}, c[4] = {};
+  uint8_t f[4] = {};
+  for (int64_t l = 0; p + l < count; ++l) {
+    a[l] = x[p + l];
+    c[l] = cost[p + l];
+    f[l] = feasible[p + l];
+  }
+  std::memcpy(&g.x, a, sizeof g.x);
+  std::memcpy(&g.cost, c, sizeof g.cost);
+  std::memcpy(&g.feasible, f, sizeof g.feasible);
+  return g;
+}
+
+struct Constants {
+  Vec lo, hi, inverse_step, scale, infeasible;
+  Index last_cell;
+};
+
+struct LanesOut {
+  Vec value, level, jv;
+  Mask ok;
+};
+
+// Four pairs' J, value and V, with the steps of the two-state kernel's level set: the next
+// states are numbers on the lanes that count (a NaN one is not usable), and clamped to the axis
+// they lie on it, so the location's test of the axis goes; the clamp maps NaN to lo so that
+// every lane reads a cell. Interior (kInterior): every next state lies on the axis (checked
+// before the loop), so the clamp and WithOffGrid do nothing and go. kFinite: see CornerSum in
+// bilinear_kernel.cpp (a corner of zero weight adds +-0 to a sum that starts at +0).
+template <bool kNearest, bool kInterior, bool kFinite>
+DPEM_LANES_INLINE LanesOut Lanes(const LinearLevelStage& st, const Constants& k, Group g) {
+  const Vec zero = Splat(0.0), one = Splat(1.0);
+  constexpr double kTol = Axis::kEdgeTolerance;
+  const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
+  LanesOut r;
+  r.ok = ((Mask{0, 0, 0, 0} + static_cast<int64_t>(g.feasible)) & byte_of_lane) != 0;
+  r.ok &= (g.cost - g.cost) == zero;
+  Vec x = g.x;
+  Vec outside = zero;
+  if constexpr (!kInterior) {
+    r.ok &= x == x;
+    const Vec below = k.lo - x, above = x - k.hi;  // OffGrid, from the hoisted constants
+    outside = (below < above ? above : below) * k.scale;
+    // std::clamp for numbers (a zero's sign aside, which the location does not see); NaN -> lo.
+    x = x > k.lo ? x : k.lo;
+    x = x < k.hi ? x : k.hi;
+  }
+  // LocateUniform for x on the axis: s in [0, last].
+  const Vec s = (x - k.lo) * k.inverse_step;
+  Index i = __builtin_convertvector(s, Index);
+  i = i > k.last_cell ? k.last_cell : i;
+  const Vec f = s - __builtin_convertvector(i, Vec);
+  const Vec t0 = f < Splat(kTol) ? zero : f;
+  const Vec t = f > Splat(1.0 - kTol) ? one : t0;
+  const Quads q = LoadQuads(st.cells, i);
+  Vec vv;
+  if constexpr (kNearest) {
+    const Mask up = t > Splat(0.5);
+    r.jv = up ? q.c1 : q.c0;
+    vv = up ? q.c3 : q.c2;
+  } else {
+    // CornerSum<1>: 0 + the corners of positive weight, in corner order.
+    const Vec w0 = one - t;
+    if constexpr (kFinite) {
+      r.jv = (zero + w0 * q.c0) + t * q.c1;
+      vv = (zero + w0 * q.c2) + t * q.c3;
+    } else {
+      const Mask left = w0 > zero, right = t > zero;
+      r.jv = (zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero);
+      vv = (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero);
+    }
+  }
+  r.value = g.cost + r.jv;
+  r.level = kInterior ? vv : WithOffGrid(vv, outside);
+  return r;
+}
+
+// LevelMinimum over the pairs NodeMinimizer lets in: usable, V < inf, J and the value below the
+// infeasible cost. V < least implies V < inf; V <= 0 does too, and value < best (<= infeasible)
+// implies value < infeasible. The least V's value is found again only where it is used (no pair
+// with V <= 0), from the same lanes.
+template <bool kNearest, bool kInterior, bool kFinite>
+DPEM_LANES_INLINE LevelMinimum Run(const LinearLevelStage& st, const Constants& k, const double* x,
+                                   const double* cost, const uint8_t* feasible, int64_t count) {
+  const Vec zero = Splat(0.0), four = Splat(4.0);
+  Vec best = k.infeasible, best_index = Splat(-1.0);
+  Vec least = Splat(kInf), least_index = Splat(-1.0);
+  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
+  for (int64_t p = 0; p < count; p += 4) {
+    const LanesOut r =
+        Lanes<kNearest, kInterior, kFinite>(st, k, GroupAt(x, cost, feasible, count, p, st.lo));
+    const Mask in = r.ok & (r.jv < k.infeasible);
+    const Mask lower = in & (r.value < k.infeasible) & (r.level < least);
+    least = lower ? r.level : least;
+    least_index = lower ? index : least_index;
+    const Mask better = in & (r.level <= zero) & (r.value < best);
+    best = better ? r.value : best;
+    best_index = better ? index : best_index;
+    index += four;
+  }
+  LevelMinimum m(st.infeasible, kInf);
+  const Pick b = Least(best, best_index, best_index >= zero, best);
+  if (b.index >= 0) {
+    m.best = b.value;
+    m.best_p = b.index;
+  }
+  const Pick l = Least(least, least_index, least_index >= zero, least);
+  if (l.index >= 0) {
+    m.least_level = l.value;
+    m.least_p = l.index;
+    if (m.best_p < 0) {
+      const int64_t p = l.index & ~int64_t{3};
+      const LanesOut again =
+          Lanes<kNearest, kInterior, kFinite>(st, k, GroupAt(x, cost, feasible, count, p, st.lo));
+      m.least_level_value = again.value[l.index & 3];
+    }
+  }
+  return m;
+}
+
+// Whether every group's next states lie on the axis.
+DPEM_LANES_INLINE bool AllOnAxis(const LinearLevelStage& st, const double* x, const double* cost,
+                                 const uint8_t* feasible, int64_t count) {
+  const Vec lo = Splat(st.lo), hi = Splat(st.hi);
+  Mask on = Mask{-1, -1, -1, -1};
+  for (int64_t p = 0; p < count; p += 4) {
+    const Group g = GroupAt(x, cost, feasible, count, p, st.lo);
+    on &= (g.x >= lo) & (g.x <= hi);  // NaN is off
+  }
+  return (on[0] & on[1] & on[2] & on[3]) != 0;
+}
+
+template <bool kNearest, bool kFinite>
+DPEM_LANES_INLINE LevelMinimum Choose(const LinearLevelStage& st, const Constants& k,
+                                      const double* x, const double* cost, const uint8_t* feasible,
+                                      int64_t count) {
+  if (AllOnAxis(st, x, cost, feasible, count)) {
+    return Run<kNearest, true, kFinite>(st, k, x, cost, feasible, count);
+  }
+  return Run<kNearest, false, kFinite>(st, k, x, cost, feasible, count);
+}
+
+DPEM_SIMD_CLONES LevelMinimum Level(const LinearLevelStage& st, const double* x, const double* cost,
+                                    const uint8_t* feasible, int64_t count) {
+  Constants k;
+  k.lo = Splat(st.lo);
+  k.hi = Splat(st.hi);
+  k.inverse_step = Splat(st.inverse_step);
+  k.scale = Splat(st.scale);
+  k.infeasible = Splat(st.infeasible);
+  k.last_cell = Index{1, 1, 1, 1} * (st.last - 1);
+  if (st.nearest) return Choose<true, false>(st, k, x, cost, feasible, count);
+  if (st.finite) return Choose<false, true>(st, k, x, cost, feasible, count);
+  return Choose<false, false>(st, k, x, cost, feasible, count);
+}
+
+}  // namespace
+
+LevelMinimum LinearLevel(const LinearLevelStage& stage, const double* x, const double* cost,
+                         const uint8_t* feasible, int64_t count) {
+  return Level(stage, x, cost, feasible, count);
+}
+
+}  // namespace dpem::dp::detail
