@@ -216,6 +216,46 @@ void FloorTable(const std::vector<std::pair<int, int>>& grids) {
 // The parallel HEV with the SOC-dependent battery (battery.model = "table": the NiMH module
 // table of the reference data, 40 modules in series) beside the floor with an inline
 // SOC-dependent battery.
+// The parallel HEV's battery with constant parameters, or the NiMH module's SOC tables.
+pr::ParallelHevParams HevParams(bool soc_tables) {
+  pr::ParallelHevParams params;
+  if (soc_tables) {
+    params.battery.model = "table";
+    params.battery.table = models::DataFile("components/battery_nimh6_module_ocv_r.csv").string();
+    params.battery.modules_in_series = 40;
+  }
+  return params;
+}
+
+// The boundary methods' price on the 1-state problems: the backward sweep with the boundary
+// line and with the level set against none, on the same grid, same run.
+void BoundaryTable(bool quick) {
+  const int nx = quick ? 401 : 1001, nu = quick ? 101 : 201;
+  std::printf(
+      "\n### Boundary methods, parallel HEV %d x %d, NEDC: backward sweep against none\n\n"
+      "| battery | threads | none s | line s | level set s | line / none | level set / none | "
+      "fuel cost: none, line, level set |\n|---|---|---|---|---|---|---|---|\n",
+      nx, nu);
+  for (bool soc_tables : {false, true}) {
+    const dp::Problem p = ParallelHev(nx, nu, HevParams(soc_tables));
+    for (int threads : {1, 2}) {
+      Run runs[3];
+      const dp::Boundary methods[3] = {dp::Boundary::kNone, dp::Boundary::kLine,
+                                       dp::Boundary::kLevelSet};
+      for (int m = 0; m < 3; ++m) {
+        dp::Options o = Plain(threads);
+        o.boundary = methods[m];
+        runs[m] = Best([&] { return dp::Solve(p, o); });
+      }
+      std::printf("| %s | %d | %.3f | %.3f | %.3f | %.2f | %.2f | %.5f, %.5f, %.5f |\n",
+                  soc_tables ? "SOC tables" : "constant", runs[0].threads, runs[0].backward,
+                  runs[1].backward, runs[2].backward, runs[1].backward / runs[0].backward,
+                  runs[2].backward / runs[0].backward, runs[0].cost, runs[1].cost, runs[2].cost);
+      std::fflush(stdout);
+    }
+  }
+}
+
 void SocTablesTable(bool quick) {
   const int nx = quick ? 401 : 1001, nu = quick ? 101 : 201;
   std::printf(
@@ -225,11 +265,7 @@ void SocTablesTable(bool quick) {
   std::printf(
       "| threads | backward s | total s | (x, u) pairs/s | peak RSS MiB | inline-battery floor s | "
       "backward / floor | cost |\n|---|---|---|---|---|---|---|---|\n");
-  pr::ParallelHevParams params;
-  params.battery.model = "table";
-  params.battery.table = models::DataFile("components/battery_nimh6_module_ocv_r.csv").string();
-  params.battery.modules_in_series = 40;
-  const dp::Problem p = ParallelHev(nx, nu, params);
+  const dp::Problem p = ParallelHev(nx, nu, HevParams(true));
   for (int threads : {1, 2}) {
     const Run r = Best([&] { return dp::Solve(p, Plain(threads)); });
     double floor = INFINITY;
@@ -426,7 +462,7 @@ void RanksTable(bool quick) {
 int main(int argc, char** argv) {
   dpem::startup::PreferShortOpenMpSpinning(argv);
   bool quick = false;
-  // One table: grids, variants, floor, soc-tables, states, generic, scaling or ranks.
+  // One table: grids, variants, floor, boundary, soc-tables, states, generic, scaling or ranks.
   std::string only;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
@@ -438,7 +474,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: dp_benchmark [--quick] [--repeat R] "
-                   "[--only grids|variants|floor|soc-tables|states|generic|scaling|ranks]\n");
+                   "[--only grids|variants|floor|boundary|soc-tables|states|generic|scaling|"
+                   "ranks]\n");
       return 2;
     }
   }
@@ -456,6 +493,7 @@ int main(int argc, char** argv) {
     }
     if (want("floor")) FloorTable({{101, 21}, {401, 101}, {1001, 201}, {2001, 401}});
   }
+  if (want("boundary")) BoundaryTable(quick);
   if (want("soc-tables")) SocTablesTable(quick);
   if (want("states")) StatesTable(quick);
   if (want("generic"))

@@ -292,6 +292,7 @@ NdShiftInputs NdShift::InputsOf(int64_t node) const {
   in.most_increment = most_increment_[d];
   in.interior = interior_[d] != 0;
   in.finite = CellsFinite();
+  in.alone = discrete_.empty();
   return in;
 }
 

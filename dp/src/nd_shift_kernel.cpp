@@ -103,7 +103,7 @@ struct LevelLanesOut {
   Vec value, level, jv;
 };
 
-template <bool kNearest, bool kInterior, bool kFinite>
+template <bool kNearest, bool kInterior, bool kFinite, bool kAlone = false>
 DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
                                                const LevelConstants& k, const NdShiftInputs& in,
                                                int64_t j) {
@@ -130,9 +130,13 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
   const Vec f = s - __builtin_convertvector(i, Vec);
   const Vec t0 = f < Splat(kTol) ? zero : f;
   const Vec t = f > Splat(1.0 - kTol) ? one : t0;
-  Index base;
-  std::memcpy(&base, in.base + j, sizeof base);
-  const Quads q = LoadQuads(st.cells, base + i * k.stride);
+  Index node = i;  // kAlone: the continuous state alone, stride 1 and no discrete part
+  if constexpr (!kAlone) {
+    Index base;
+    std::memcpy(&base, in.base + j, sizeof base);
+    node = base + i * k.stride;
+  }
+  const Quads q = LoadQuads(st.cells, node);
   LevelLanesOut r;
   Vec vv;
   if constexpr (kNearest) {
@@ -160,7 +164,7 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
 // least V, value < infeasible; V < least implies V < inf, and for the best value, V <= 0 does and
 // value < best (<= infeasible) implies value < infeasible. The least V's value is found again
 // only where it is used (no pair with V <= 0), from the same lanes.
-template <bool kNearest, bool kInterior, bool kFinite>
+template <bool kNearest, bool kInterior, bool kFinite, bool kAlone = false>
 DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const LevelConstants& k,
                                          const NdShiftInputs& in) {
   const Vec zero = Splat(0.0), four = Splat(4.0), inf = Splat(kInf);
@@ -168,7 +172,7 @@ DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const Lev
   Vec least = inf, least_index = Splat(-1.0);
   Vec index = Vec{0.0, 1.0, 2.0, 3.0};
   for (int64_t j = 0; j < in.padded; j += 4) {
-    const LevelLanesOut r = LevelPairLanes<kNearest, kInterior, kFinite>(st, k, in, j);
+    const LevelLanesOut r = LevelPairLanes<kNearest, kInterior, kFinite, kAlone>(st, k, in, j);
     const Mask in_j = r.jv < k.infeasible;
     const Mask lower = in_j & (r.value < k.infeasible) & (r.level < least);
     least = lower ? r.level : least;
@@ -190,7 +194,7 @@ DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const Lev
     m.least_p = l.index;
     if (m.best_p < 0) {
       const LevelLanesOut again =
-          LevelPairLanes<kNearest, kInterior, kFinite>(st, k, in, l.index & ~3);
+          LevelPairLanes<kNearest, kInterior, kFinite, kAlone>(st, k, in, l.index & ~3);
       m.least_level_value = again.value[l.index & 3];
     }
   }
@@ -214,6 +218,9 @@ DPEM_LANES_INLINE LevelMinimum Level(const NdShiftKernelStage& st, double x0,
   const bool interior =
       x0 + in.least_increment >= st.lo && x0 + in.most_increment <= st.hi && in.interior;
   if (!kNearest && in.finite) {
+    // The commonest case without discrete states (one state, a constant battery) in its own loop.
+    if (interior && st.stride == 1 && in.alone)
+      return LevelLoop<kNearest, true, true, true>(st, k, in);
     return interior ? LevelLoop<kNearest, true, true>(st, k, in)
                     : LevelLoop<kNearest, false, true>(st, k, in);
   }

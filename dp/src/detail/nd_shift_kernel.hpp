@@ -49,6 +49,8 @@ struct NdShiftInputs {
   // Every value of the stage's cells is finite (no corner of the interpolation needs its weight
   // tested: see nd_shift_kernel.cpp).
   bool finite = false;
+  // No discrete state: every entry of `base` is 0.
+  bool alone = false;
 };
 
 // The plain rule's minimum (PlainMinimum over pairs 0 .. count - 1) and the level-set rule's

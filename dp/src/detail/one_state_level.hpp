@@ -54,36 +54,45 @@ class OneStateLevel {
 
   bool serves() const { return serves_; }
 
-  // Prepares for next states at stage k_next with J = `table` and V = `level`.
+  // Prepares for next states at stage k_next with J = `table` and V = `level`. The cells are
+  // interleaved at the stage's first Minimize: a stage that another path serves (NdShift's) pays
+  // nothing.
   void SetStage(int k_next, const double* table, const double* level) {
     if (table == table_ && level == level_ && k_next == stage_k_) return;
-    for (int b = 0; b < stage_.last; ++b) {
-      cells_begin_[4 * b] = table[b];
-      cells_begin_[4 * b + 1] = table[b + 1];
-      cells_begin_[4 * b + 2] = level[b];
-      cells_begin_[4 * b + 3] = level[b + 1];
-    }
-    stage_.finite = AllFinite(table, stage_.last + 1) && AllFinite(level, stage_.last + 1);
     table_ = table;
     level_ = level;
     stage_k_ = k_next;
+    interleaved_ = false;
   }
 
   // The level-set rule's minimum over the pairs 0 .. count - 1 (NodeMinimizer's rules; indices
   // relative to the first pair).
   LevelMinimum Minimize(const double* x_next, const double* cost, const uint8_t* feasible,
                         int64_t count) const {
+    if (!interleaved_) Interleave();
     return LinearLevel(stage_, x_next, cost, feasible, count);
   }
 
  private:
+  void Interleave() const {
+    for (int b = 0; b < stage_.last; ++b) {
+      cells_begin_[4 * b] = table_[b];
+      cells_begin_[4 * b + 1] = table_[b + 1];
+      cells_begin_[4 * b + 2] = level_[b];
+      cells_begin_[4 * b + 3] = level_[b + 1];
+    }
+    stage_.finite = AllFinite(table_, stage_.last + 1) && AllFinite(level_, stage_.last + 1);
+    interleaved_ = true;
+  }
+
   bool serves_ = false;
-  LinearLevelStage stage_;
+  mutable LinearLevelStage stage_;  // its `finite` set as the cells are interleaved
   std::vector<double> cells_;
   double* cells_begin_ = nullptr;  // 64-byte aligned, within cells_
   const double* table_ = nullptr;
   const double* level_ = nullptr;
   int stage_k_ = -1;
+  mutable bool interleaved_ = false;
 };
 
 }  // namespace dpem::dp::detail
