@@ -262,13 +262,11 @@ TEST(Consistency, FastPathEqualsTheGeneralCodeBitwise) {
           fast.infeasible_cost = infeasible;
           fast.store_cost_to_go = true;
           fast.forward = dp::ForwardMode::kReoptimize;
-          dp::Options general = fast;
-          general.fast_paths = false;
-          const dp::Solution a = dp::Solve(p, fast);
-          const dp::Solution b = dp::Solve(p, general);
           SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(interpolation) +
                        " " + std::to_string(infeasible) + (shift ? " shift" : ""));
-          ExpectIdentical(a, b);
+          // Against the general code, and two threads over many small chunks.
+          const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
+          EXPECT_TRUE(a.ok()) << a.message;
         }
       }
     }
