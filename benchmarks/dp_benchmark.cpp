@@ -1,6 +1,7 @@
 // The DP core's benchmark: the parallel HEV on the NEDC at growing grids, the variants side by side
 // (set vs scalar, linear vs nearest, 1 vs 2 threads, fast path vs general code), the kernel floor,
-// 2- and 3-state problems, and the scaling of time with N x Nx x Nu. Prints Markdown tables.
+// the boundary methods on one state, 2- and 3-state problems, and the scaling of time with
+// N x Nx x Nu. Prints Markdown tables.
 //
 //   ./build/release/benchmarks/dp_benchmark [--quick] [--repeat R]
 //
