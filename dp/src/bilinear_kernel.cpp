@@ -208,22 +208,12 @@ DPEM_LANES_INLINE LevelMinimum RunLevel(const BilinearKernelStage& st, const Lev
     best_index = better ? index : best_index;
     index += four;
   }
-  LevelMinimum m(st.infeasible, kInf);
-  const Pick b = Least(best, best_index, best_index >= zero, best);
-  if (b.index >= 0) {
-    m.best = b.value;
-    m.best_p = b.index;
-  }
-  const Pick l = Least(least, least_index, least_index >= zero, least);
-  if (l.index >= 0) {
-    m.least_level = l.value;
-    m.least_p = l.index;
-    if (m.best_p < 0) {
-      const int64_t p = l.index & ~int64_t{3};
-      const LevelLanesOut again =
-          LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
-      m.least_level_value = again.value[l.index & 3];
-    }
+  LevelMinimum m = LevelResult(best, best_index, least, least_index, st.infeasible);
+  if (m.best_p < 0 && m.least_p >= 0) {
+    const int64_t p = m.least_p & ~int64_t{3};
+    const LevelLanesOut again =
+        LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
+    m.least_level_value = again.value[m.least_p & 3];
   }
   return m;
 }

@@ -121,6 +121,28 @@ struct PlainLanes {
   }
 };
 
+// The level-set kernels' LevelMinimum from their lanes' running minima (lane l sees pairs
+// 4 g + l; an index of -1 where a lane kept none): the best value among V <= 0 and the least V,
+// each the first occurrence. least_level_value is left to the caller, which finds it again from
+// pair least_p's lanes where best_p < 0, the one case in which it is used. (The running minima
+// themselves stay in each kernel's loop, in registers: held in a struct they spilled.)
+DPEM_LANES_INLINE LevelMinimum LevelResult(const Vec& best, const Vec& best_index, const Vec& least,
+                                           const Vec& least_index, double infeasible) {
+  const Vec zero = Splat(0.0);
+  LevelMinimum m(infeasible, kInf);
+  const Pick b = Least(best, best_index, best_index >= zero, best);
+  if (b.index >= 0) {
+    m.best = b.value;
+    m.best_p = b.index;
+  }
+  const Pick l = Least(least, least_index, least_index >= zero, least);
+  if (l.index >= 0) {
+    m.least_level = l.value;
+    m.least_p = l.index;
+  }
+  return m;
+}
+
 }  // namespace dpem::dp::detail::simd
 
 #pragma GCC diagnostic pop
