@@ -58,12 +58,10 @@ struct LanesOut {
 // states are numbers on the lanes that count (a NaN one is not usable), and clamped to the axis
 // they lie on it, so the location's test of the axis goes; the clamp maps NaN to lo so that
 // every lane reads a cell. Interior (kInterior): every next state lies on the axis (checked
-// before the loop), so the clamp and WithOffGrid do nothing and go. kFinite: see CornerSum in
-// bilinear_kernel.cpp (a corner of zero weight adds +-0 to a sum that starts at +0).
+// before the loop), so the clamp and WithOffGrid do nothing and go. kFinite: see LinearJAndV.
 template <bool kNearest, bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LanesOut Lanes(const LinearLevelStage& st, const Constants& k, Group g) {
-  const Vec zero = Splat(0.0), one = Splat(1.0);
-  constexpr double kTol = Axis::kEdgeTolerance;
+  const Vec zero = Splat(0.0);
   const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
   LanesOut r;
   r.ok = ((Mask{0, 0, 0, 0} + static_cast<int64_t>(g.feasible)) & byte_of_lane) != 0;
@@ -78,31 +76,10 @@ DPEM_LANES_INLINE LanesOut Lanes(const LinearLevelStage& st, const Constants& k,
     x = x > k.lo ? x : k.lo;
     x = x < k.hi ? x : k.hi;
   }
-  // LocateUniform for x on the axis: s in [0, last].
-  const Vec s = (x - k.lo) * k.inverse_step;
-  Index i = __builtin_convertvector(s, Index);
-  i = i > k.last_cell ? k.last_cell : i;
-  const Vec f = s - __builtin_convertvector(i, Vec);
-  const Vec t0 = f < Splat(kTol) ? zero : f;
-  const Vec t = f > Splat(1.0 - kTol) ? one : t0;
-  const Quads q = LoadQuads(st.cells, i);
-  Vec vv;
-  if constexpr (kNearest) {
-    const Mask up = t > Splat(0.5);
-    r.jv = up ? q.c1 : q.c0;
-    vv = up ? q.c3 : q.c2;
-  } else {
-    // CornerSum<1>: 0 + the corners of positive weight, in corner order.
-    const Vec w0 = one - t;
-    if constexpr (kFinite) {
-      r.jv = (zero + w0 * q.c0) + t * q.c1;
-      vv = (zero + w0 * q.c2) + t * q.c3;
-    } else {
-      const Mask left = w0 > zero, right = t > zero;
-      r.jv = (zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero);
-      vv = (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero);
-    }
-  }
+  const OnAxis at = LocateOnAxis(x, k.lo, k.inverse_step, k.last_cell);
+  const JAndV jv = LinearJAndV<kNearest, kFinite>(at.t, LoadQuads(st.cells, at.cell));
+  r.jv = jv.j;
+  const Vec vv = jv.v;
   r.value = g.cost + r.jv;
   r.level = kInterior ? vv : WithOffGrid(vv, outside);
   return r;

@@ -107,8 +107,7 @@ template <bool kNearest, bool kInterior, bool kFinite, bool kAlone = false>
 DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
                                                const LevelConstants& k, const NdShiftInputs& in,
                                                int64_t j) {
-  const Vec zero = Splat(0.0), one = Splat(1.0), half = Splat(0.5);
-  constexpr double kTol = Axis::kEdgeTolerance;
+  const Vec zero = Splat(0.0);
   Vec increment, c;
   std::memcpy(&increment, in.increment + j, sizeof increment);
   std::memcpy(&c, in.cost + j, sizeof c);
@@ -123,37 +122,17 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
     x = x > k.lo ? x : k.lo;
     x = x < k.hi ? x : k.hi;
   }
-  // LocateUniform for x on the axis: s in [0, last].
-  const Vec s = (x - k.lo) * k.inverse_step;
-  Index i = __builtin_convertvector(s, Index);
-  i = i > k.last_cell ? k.last_cell : i;
-  const Vec f = s - __builtin_convertvector(i, Vec);
-  const Vec t0 = f < Splat(kTol) ? zero : f;
-  const Vec t = f > Splat(1.0 - kTol) ? one : t0;
-  Index node = i;  // kAlone: the continuous state alone, stride 1 and no discrete part
+  const OnAxis at = LocateOnAxis(x, k.lo, k.inverse_step, k.last_cell);
+  Index node = at.cell;  // kAlone: the continuous state alone, stride 1 and no discrete part
   if constexpr (!kAlone) {
     Index base;
     std::memcpy(&base, in.base + j, sizeof base);
-    node = base + i * k.stride;
+    node = base + at.cell * k.stride;
   }
-  const Quads q = LoadQuads(st.cells, node);
+  const JAndV jv = LinearJAndV<kNearest, kFinite>(at.t, LoadQuads(st.cells, node));
   LevelLanesOut r;
-  Vec vv;
-  if constexpr (kNearest) {
-    const Mask up = t > half;
-    r.jv = up ? q.c1 : q.c0;
-    vv = up ? q.c3 : q.c2;
-  } else {
-    const Vec w0 = one - t;
-    if constexpr (kFinite) {  // see PairLanes
-      r.jv = (zero + w0 * q.c0) + t * q.c1;
-      vv = (zero + w0 * q.c2) + t * q.c3;
-    } else {
-      const Mask left = w0 > zero, right = t > zero;
-      r.jv = (zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero);
-      vv = (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero);
-    }
-  }
+  r.jv = jv.j;
+  const Vec vv = jv.v;
   r.value = c + r.jv;
   r.level = kInterior ? vv : WithOffGrid(vv, outside);
   return r;

@@ -52,6 +52,22 @@ DPEM_LANES_INLINE Located LocateUniform(Vec x, double lo, double inverse_step, i
   return r;
 }
 
+// LocateUniform for four values known to lie on the axis (s in [0, last]: clamped to it, which
+// the level-set kernels' setup allows), so without its test: the cell and the snapped fraction.
+struct OnAxis {
+  Index cell;
+  Vec t;
+};
+DPEM_LANES_INLINE OnAxis LocateOnAxis(Vec x, Vec lo, Vec inverse_step, Index last_cell) {
+  constexpr double kTol = Axis::kEdgeTolerance;
+  const Vec s = (x - lo) * inverse_step;
+  Index i = __builtin_convertvector(s, Index);
+  i = i > last_cell ? last_cell : i;
+  const Vec f = s - __builtin_convertvector(i, Vec);
+  const Vec t0 = f < Splat(kTol) ? Splat(0.0) : f;
+  return {i, f > Splat(1.0 - kTol) ? Splat(1.0) : t0};
+}
+
 DPEM_LANES_INLINE Vec Max(Vec a, Vec b) { return a < b ? b : a; }  // std::max(a, b)
 
 // The four values at each lane's `node` of a table of quads (a quad of 4 doubles every kRecord
@@ -72,6 +88,30 @@ DPEM_LANES_INLINE Quads LoadQuads(const double* table, Index node) {
   const Vec g = __builtin_shufflevector(q2, q3, 1, 5, 3, 7);
   return {__builtin_shufflevector(a, e, 0, 1, 4, 5), __builtin_shufflevector(b, g, 0, 1, 4, 5),
           __builtin_shufflevector(a, e, 2, 3, 6, 7), __builtin_shufflevector(b, g, 2, 3, 6, 7)};
+}
+
+// J and V along one interpolated axis from a cell's quad (J left, J right, V left, V right) at
+// fraction t: the nearest node's (kNearest), or CornerSum<1>, 0 + the corners of positive weight
+// in corner order. kFinite: every value of the cells is finite, and then a corner of zero weight
+// adds w c = +-0 to a sum that starts at +0 and so is never -0: the sum's bits are the same with
+// it as without it, so the tests and selects per corner go. (An infinite corner of zero weight
+// would add NaN.)
+struct JAndV {
+  Vec j, v;
+};
+template <bool kNearest, bool kFinite>
+DPEM_LANES_INLINE JAndV LinearJAndV(Vec t, const Quads& q) {
+  const Vec zero = Splat(0.0);
+  if constexpr (kNearest) {
+    const Mask up = t > Splat(0.5);
+    return {up ? q.c1 : q.c0, up ? q.c3 : q.c2};
+  } else {
+    const Vec w0 = Splat(1.0) - t;
+    if constexpr (kFinite) return {(zero + w0 * q.c0) + t * q.c1, (zero + w0 * q.c2) + t * q.c3};
+    const Mask left = w0 > zero, right = t > zero;
+    return {(zero + (left ? w0 * q.c0 : zero)) + (right ? t * q.c1 : zero),
+            (zero + (left ? w0 * q.c2 : zero)) + (right ? t * q.c3 : zero)};
+  }
 }
 
 // WithOffGrid over four values.
