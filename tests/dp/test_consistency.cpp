@@ -4,6 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
+#include <string>
+#include <vector>
 
 #include "bitwise.hpp"
 #include "distributed.hpp"
@@ -239,37 +242,54 @@ TEST(Consistency, StoredTablesAgreeWithTheInitialCostToGo) {
   EXPECT_LT(without.statistics.table_bytes, with.statistics.table_bytes);
 }
 
-TEST(Consistency, FastPathEqualsTheGeneralCodeBitwise) {
-  // One state on a uniform axis takes the specialized kernel; fast_paths = false the general
-  // code. Every variant of the rules: plain, boundary line and level set, linear and nearest,
-  // +inf and a penalty, per-stage bounds.
-  // With a shift model (Model::StateIncrement), the fast path computes the next states itself;
-  // with the level set, a shift model's stages take the discrete-shift path (no labels), the
-  // others the N-dimensional kernel.
-  for (bool shift : {false, true}) {
-    for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLine, dp::Boundary::kLevelSet}) {
-      for (auto interpolation : {dp::Interpolation::kLinear, dp::Interpolation::kNearest}) {
-        for (double infeasible : {static_cast<double>(INFINITY), 50.0}) {
-          dp::testing::SocProblem soc;
-          soc.box_width = 0.05;  // wide enough for the plain method on 41 points
-          soc.offers_increment = shift;
-          dp::Problem p = soc.Make(41);
-          p.state_upper = Eigen::MatrixXd::Constant(soc.stages + 1, 1, 0.8);
-          p.state_upper(soc.stages / 2, 0) = 0.62;
-          dp::Options fast;
-          fast.boundary = boundary;
-          fast.interpolation = interpolation;
-          fast.infeasible_cost = infeasible;
-          fast.store_cost_to_go = true;
-          fast.forward = dp::ForwardMode::kReoptimize;
-          SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(interpolation) +
-                       " " + std::to_string(infeasible) + (shift ? " shift" : ""));
-          // Against the general code, and two threads over many small chunks.
-          const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
-          EXPECT_TRUE(a.ok()) << a.message;
-        }
+namespace {
+
+// Solves `problem` with every variant of the rules (each of `boundaries`, linear and nearest,
+// +inf and a penalty; the cost-to-go stored, the re-optimizing forward run) and holds the fast
+// paths to the general code and to two threads over many small chunks.
+void ExpectEveryRuleBitwise(const dp::Problem& problem,
+                            std::initializer_list<dp::Boundary> boundaries) {
+  for (auto boundary : boundaries) {
+    for (auto interpolation : {dp::Interpolation::kLinear, dp::Interpolation::kNearest}) {
+      for (double infeasible : {static_cast<double>(INFINITY), 50.0}) {
+        SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(interpolation) + " " +
+                     std::to_string(infeasible));
+        dp::Options fast;
+        fast.boundary = boundary;
+        fast.interpolation = interpolation;
+        fast.infeasible_cost = infeasible;
+        fast.store_cost_to_go = true;
+        fast.forward = dp::ForwardMode::kReoptimize;
+        const dp::Solution a = dp::testing::ExpectFastPathBitwise(problem, fast);
+        EXPECT_TRUE(a.ok()) << a.message;
       }
     }
+  }
+}
+
+// The SOC problem on 41 points with a tighter bound at half time.
+dp::Problem BoundedSocProblem(bool offers_increment) {
+  dp::testing::SocProblem soc;
+  soc.box_width = 0.05;  // wide enough for the plain method on 41 points
+  soc.offers_increment = offers_increment;
+  dp::Problem p = soc.Make(41);
+  p.state_upper = Eigen::MatrixXd::Constant(soc.stages + 1, 1, 0.8);
+  p.state_upper(soc.stages / 2, 0) = 0.62;
+  return p;
+}
+
+}  // namespace
+
+TEST(Consistency, FastPathEqualsTheGeneralCodeBitwise) {
+  // One state on a uniform axis takes the specialized kernels; fast_paths = false the general
+  // code. Every variant of the rules, per-stage bounds. With a shift model
+  // (Model::StateIncrement), the fast paths compute the next states themselves: the 1-state
+  // kernel, and with the level set the discrete-shift path (no labels); at the stages it does not
+  // offer them, the level set takes the one-state level-set kernel.
+  for (bool shift : {false, true}) {
+    SCOPED_TRACE(shift ? "shift" : "evaluated");
+    ExpectEveryRuleBitwise(BoundedSocProblem(shift),
+                           {dp::Boundary::kNone, dp::Boundary::kLine, dp::Boundary::kLevelSet});
   }
 }
 
@@ -367,35 +387,15 @@ TEST(Consistency, TheLineKernelIsLeftOutOnlyWhereNoPairTouchesALine) {
 }
 
 TEST(Consistency, OneStateOnAnUnevenAxisTakesTheNdKernelBitwise) {
-  // A non-uniform axis is not the 1-state kernel's: the N-dimensional kernel serves it, with
-  // every rule, against the general code and two threads.
-  dp::testing::SocProblem soc;
-  soc.box_width = 0.05;
-  dp::Problem p = soc.Make(41);
+  // A non-uniform axis is not the 1-state kernels': the N-dimensional kernel serves it.
+  dp::Problem p = BoundedSocProblem(false);
   std::vector<double> points;
   for (int n = 0; n < 41; ++n) {
     const double r = n / 40.0;
     points.push_back(0.3 + 0.5 * r * (0.5 + 0.5 * r));  // finer toward the lower end
   }
   p.grid = dp::StateGrid({dp::Axis::Points(points)}, {"soc"});
-  p.state_upper = Eigen::MatrixXd::Constant(soc.stages + 1, 1, 0.8);
-  p.state_upper(soc.stages / 2, 0) = 0.62;
-  for (auto boundary : {dp::Boundary::kNone, dp::Boundary::kLevelSet}) {
-    for (auto interpolation : {dp::Interpolation::kLinear, dp::Interpolation::kNearest}) {
-      for (double infeasible : {static_cast<double>(INFINITY), 50.0}) {
-        SCOPED_TRACE(std::string(dp::ToString(boundary)) + " " + dp::ToString(interpolation) + " " +
-                     std::to_string(infeasible));
-        dp::Options fast;
-        fast.boundary = boundary;
-        fast.interpolation = interpolation;
-        fast.infeasible_cost = infeasible;
-        fast.store_cost_to_go = true;
-        fast.forward = dp::ForwardMode::kReoptimize;
-        const dp::Solution a = dp::testing::ExpectFastPathBitwise(p, fast);
-        EXPECT_TRUE(a.ok()) << a.message;
-      }
-    }
-  }
+  ExpectEveryRuleBitwise(p, {dp::Boundary::kNone, dp::Boundary::kLevelSet});
 }
 
 TEST(Consistency, AShiftModelIsNotEvaluatedWhereItOffersItsIncrements) {
