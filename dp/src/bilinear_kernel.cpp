@@ -83,11 +83,6 @@ struct LevelConstants {
   Index last_cell[2], stride;
 };
 
-struct LevelLanesOut {
-  Vec value, level, jv;
-  Mask ok;
-};
-
 // The bilinear corner sum of four lanes' cells, each weight's corner only where it is positive.
 // kFinite: every corner of the stage's tables is finite (CellQuads::finite), and then a corner of
 // zero weight adds w c = +-0 to a sum that starts at +0 and so is never -0: the sum's bits are the
@@ -106,12 +101,12 @@ DPEM_LANES_INLINE Vec CornerSum(const Vec (&w)[4], const Mask (&positive)[4], co
 }
 
 template <bool kInterior, bool kFinite>
-DPEM_LANES_INLINE LevelLanesOut LevelLanes4(const BilinearKernelStage& st, const LevelConstants& k,
-                                            Group g) {
+DPEM_LANES_INLINE LevelGroup LevelLanes4(const BilinearKernelStage& st, const LevelConstants& k,
+                                         Group g) {
   const Vec zero = Splat(0.0), one = Splat(1.0);
   constexpr double kTol = Axis::kEdgeTolerance;
   const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
-  LevelLanesOut r;
+  LevelGroup r;
   r.ok = ((Mask{0, 0, 0, 0} + static_cast<int64_t>(g.feasible)) & byte_of_lane) != 0;
   r.ok &= (g.cost - g.cost) == zero;
   Vec x[2] = {g.x0, g.x1};
@@ -184,38 +179,25 @@ DPEM_LANES_INLINE Group GroupAt(const double* x0, const double* x1, const double
   return LoadTail(x0 + p, x1 + p, cost + p, feasible + p, count - p);
 }
 
-// LevelMinimum over the pairs NodeMinimizer lets in: usable, V < inf, J and the value below the
-// infeasible cost. V < least implies V < inf; V <= 0 does too, and value < best (<= infeasible)
-// implies value < infeasible. The least V's value is found again only where it is used (no pair
-// with V <= 0), from the same lanes.
+// A node's pairs for LevelOverPairs.
+template <bool kInterior, bool kFinite>
+struct LevelPairs {
+  const BilinearKernelStage& st;
+  const LevelConstants& k;
+  const double *x0, *x1, *cost;
+  const uint8_t* feasible;
+  int64_t count;
+  DPEM_LANES_INLINE LevelGroup At(int64_t p) const {
+    return LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
+  }
+};
+
 template <bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LevelMinimum RunLevel(const BilinearKernelStage& st, const LevelConstants& k,
                                         const double* x0, const double* x1, const double* cost,
                                         const uint8_t* feasible, int64_t count) {
-  const Vec zero = Splat(0.0), four = Splat(4.0);
-  Vec best = k.infeasible, best_index = Splat(-1.0);
-  Vec least = Splat(kInf), least_index = Splat(-1.0);
-  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
-  for (int64_t p = 0; p < count; p += 4) {
-    const LevelLanesOut r =
-        LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
-    const Mask in = r.ok & (r.jv < k.infeasible);
-    const Mask lower = in & (r.value < k.infeasible) & (r.level < least);
-    least = lower ? r.level : least;
-    least_index = lower ? index : least_index;
-    const Mask better = in & (r.level <= zero) & (r.value < best);
-    best = better ? r.value : best;
-    best_index = better ? index : best_index;
-    index += four;
-  }
-  LevelMinimum m = LevelResult(best, best_index, least, least_index, st.infeasible);
-  if (m.best_p < 0 && m.least_p >= 0) {
-    const int64_t p = m.least_p & ~int64_t{3};
-    const LevelLanesOut again =
-        LevelLanes4<kInterior, kFinite>(st, k, GroupAt(x0, x1, cost, feasible, count, p));
-    m.least_level_value = again.value[m.least_p & 3];
-  }
-  return m;
+  const LevelPairs<kInterior, kFinite> pairs{st, k, x0, x1, cost, feasible, count};
+  return LevelOverPairs(pairs, count, st.infeasible);
 }
 
 // Whether every group's next states (the padding's zeros included) lie on both axes.

@@ -49,21 +49,16 @@ struct Constants {
   Index last_cell;
 };
 
-struct LanesOut {
-  Vec value, level, jv;
-  Mask ok;
-};
-
 // Four pairs' J, value and V, with the steps of the two-state kernel's level set: the next
 // states are numbers on the lanes that count (a NaN one is not usable), and clamped to the axis
 // they lie on it, so the location's test of the axis goes; the clamp maps NaN to lo so that
 // every lane reads a cell. Interior (kInterior): every next state lies on the axis (checked
 // before the loop), so the clamp and WithOffGrid do nothing and go. kFinite: see LinearJAndV.
 template <bool kNearest, bool kInterior, bool kFinite>
-DPEM_LANES_INLINE LanesOut Lanes(const LinearLevelStage& st, const Constants& k, Group g) {
+DPEM_LANES_INLINE LevelGroup Lanes(const LinearLevelStage& st, const Constants& k, Group g) {
   const Vec zero = Splat(0.0);
   const Mask byte_of_lane = Mask{0xff, 0xff00, 0xff0000, 0xff000000};
-  LanesOut r;
+  LevelGroup r;
   r.ok = ((Mask{0, 0, 0, 0} + static_cast<int64_t>(g.feasible)) & byte_of_lane) != 0;
   r.ok &= (g.cost - g.cost) == zero;
   Vec x = g.x;
@@ -85,37 +80,24 @@ DPEM_LANES_INLINE LanesOut Lanes(const LinearLevelStage& st, const Constants& k,
   return r;
 }
 
-// LevelMinimum over the pairs NodeMinimizer lets in: usable, V < inf, J and the value below the
-// infeasible cost. V < least implies V < inf; V <= 0 does too, and value < best (<= infeasible)
-// implies value < infeasible. The least V's value is found again only where it is used (no pair
-// with V <= 0), from the same lanes.
+// A node's pairs for LevelOverPairs.
+template <bool kNearest, bool kInterior, bool kFinite>
+struct Pairs {
+  const LinearLevelStage& st;
+  const Constants& k;
+  const double *x, *cost;
+  const uint8_t* feasible;
+  int64_t count;
+  DPEM_LANES_INLINE LevelGroup At(int64_t p) const {
+    return Lanes<kNearest, kInterior, kFinite>(st, k, GroupAt(x, cost, feasible, count, p, st.lo));
+  }
+};
+
 template <bool kNearest, bool kInterior, bool kFinite>
 DPEM_LANES_INLINE LevelMinimum Run(const LinearLevelStage& st, const Constants& k, const double* x,
                                    const double* cost, const uint8_t* feasible, int64_t count) {
-  const Vec zero = Splat(0.0), four = Splat(4.0);
-  Vec best = k.infeasible, best_index = Splat(-1.0);
-  Vec least = Splat(kInf), least_index = Splat(-1.0);
-  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
-  for (int64_t p = 0; p < count; p += 4) {
-    const LanesOut r =
-        Lanes<kNearest, kInterior, kFinite>(st, k, GroupAt(x, cost, feasible, count, p, st.lo));
-    const Mask in = r.ok & (r.jv < k.infeasible);
-    const Mask lower = in & (r.value < k.infeasible) & (r.level < least);
-    least = lower ? r.level : least;
-    least_index = lower ? index : least_index;
-    const Mask better = in & (r.level <= zero) & (r.value < best);
-    best = better ? r.value : best;
-    best_index = better ? index : best_index;
-    index += four;
-  }
-  LevelMinimum m = LevelResult(best, best_index, least, least_index, st.infeasible);
-  if (m.best_p < 0 && m.least_p >= 0) {
-    const int64_t p = m.least_p & ~int64_t{3};
-    const LanesOut again =
-        Lanes<kNearest, kInterior, kFinite>(st, k, GroupAt(x, cost, feasible, count, p, st.lo));
-    m.least_level_value = again.value[m.least_p & 3];
-  }
-  return m;
+  const Pairs<kNearest, kInterior, kFinite> pairs{st, k, x, cost, feasible, count};
+  return LevelOverPairs(pairs, count, st.infeasible);
 }
 
 // Whether every group's next states lie on the axis.

@@ -99,14 +99,9 @@ struct LevelConstants {
   Index last_cell, stride;
 };
 
-struct LevelLanesOut {
-  Vec value, level, jv;
-};
-
 template <bool kNearest, bool kInterior, bool kFinite, bool kAlone = false>
-DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
-                                               const LevelConstants& k, const NdShiftInputs& in,
-                                               int64_t j) {
+DPEM_LANES_INLINE LevelGroup LevelPairLanes(const NdShiftKernelStage& st, const LevelConstants& k,
+                                            const NdShiftInputs& in, int64_t j) {
   const Vec zero = Splat(0.0);
   Vec increment, c;
   std::memcpy(&increment, in.increment + j, sizeof increment);
@@ -130,7 +125,8 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
     node = base + at.cell * k.stride;
   }
   const JAndV jv = LinearJAndV<kNearest, kFinite>(at.t, LoadQuads(st.cells, node));
-  LevelLanesOut r;
+  LevelGroup r;
+  r.ok = Mask{-1, -1, -1, -1};  // an unusable pair's NaN cost keeps it out
   r.jv = jv.j;
   const Vec vv = jv.v;
   r.value = c + r.jv;
@@ -138,36 +134,22 @@ DPEM_LANES_INLINE LevelLanesOut LevelPairLanes(const NdShiftKernelStage& st,
   return r;
 }
 
-// LevelMinimum over the node's pairs. NodeMinimizer lets a pair in where it is usable, V < inf and
-// both J and the value lie below the infeasible cost. Here: J < infeasible (`in`), and, for the
-// least V, value < infeasible; V < least implies V < inf, and for the best value, V <= 0 does and
-// value < best (<= infeasible) implies value < infeasible. The least V's value is found again
-// only where it is used (no pair with V <= 0), from the same lanes.
+// A node's pairs for LevelOverPairs (the padded entries: Settle's unusable pairs).
+template <bool kNearest, bool kInterior, bool kFinite, bool kAlone>
+struct LevelPairs {
+  const NdShiftKernelStage& st;
+  const LevelConstants& k;
+  const NdShiftInputs& in;
+  DPEM_LANES_INLINE LevelGroup At(int64_t j) const {
+    return LevelPairLanes<kNearest, kInterior, kFinite, kAlone>(st, k, in, j);
+  }
+};
+
 template <bool kNearest, bool kInterior, bool kFinite, bool kAlone = false>
 DPEM_LANES_INLINE LevelMinimum LevelLoop(const NdShiftKernelStage& st, const LevelConstants& k,
                                          const NdShiftInputs& in) {
-  const Vec zero = Splat(0.0), four = Splat(4.0), inf = Splat(kInf);
-  Vec best = k.infeasible, best_index = Splat(-1.0);
-  Vec least = inf, least_index = Splat(-1.0);
-  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
-  for (int64_t j = 0; j < in.padded; j += 4) {
-    const LevelLanesOut r = LevelPairLanes<kNearest, kInterior, kFinite, kAlone>(st, k, in, j);
-    const Mask in_j = r.jv < k.infeasible;
-    const Mask lower = in_j & (r.value < k.infeasible) & (r.level < least);
-    least = lower ? r.level : least;
-    least_index = lower ? index : least_index;
-    const Mask better = in_j & (r.level <= zero) & (r.value < best);
-    best = better ? r.value : best;
-    best_index = better ? index : best_index;
-    index += four;
-  }
-  LevelMinimum m = LevelResult(best, best_index, least, least_index, st.infeasible);
-  if (m.best_p < 0 && m.least_p >= 0) {
-    const LevelLanesOut again =
-        LevelPairLanes<kNearest, kInterior, kFinite, kAlone>(st, k, in, m.least_p & ~3);
-    m.least_level_value = again.value[m.least_p & 3];
-  }
-  return m;
+  const LevelPairs<kNearest, kInterior, kFinite, kAlone> pairs{st, k, in};
+  return LevelOverPairs(pairs, in.padded, st.infeasible);
 }
 
 template <bool kNearest>

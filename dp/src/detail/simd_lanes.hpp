@@ -161,14 +161,41 @@ struct PlainLanes {
   }
 };
 
-// The level-set kernels' LevelMinimum from their lanes' running minima (lane l sees pairs
-// 4 g + l; an index of -1 where a lane kept none): the best value among V <= 0 and the least V,
-// each the first occurrence. least_level_value is left to the caller, which finds it again from
-// pair least_p's lanes where best_p < 0, the one case in which it is used. (The running minima
-// themselves stay in each kernel's loop, in registers: held in a struct they spilled.)
-DPEM_LANES_INLINE LevelMinimum LevelResult(const Vec& best, const Vec& best_index, const Vec& least,
-                                           const Vec& least_index, double infeasible) {
-  const Vec zero = Splat(0.0);
+// Four pairs as a level-set kernel gives them: value = cost + J, V and J at the next state, and
+// `ok` where the model left the pair usable (all lanes for a kernel that keeps unusable pairs out
+// by a NaN cost, which fails every comparison below).
+struct LevelGroup {
+  Vec value, level, jv;
+  Mask ok;
+};
+
+// LevelMinimum over pairs 0 .. count - 1 (a multiple of 4, or the last group padded with pairs
+// that are not usable), `pairs.At(p)` giving the LevelGroup of pairs p .. p + 3 (always inlined:
+// the running minima stay in registers; held in a struct across calls they spilled). Lane l sees
+// pairs 4 g + l and keeps its first occurrences, so the lanes' minima reduce to those of the
+// pairs in order. NodeMinimizer lets a pair in where it is usable, V < inf and both J and the
+// value lie below the infeasible cost. Here: usable and J < infeasible (`in`), and, for the least
+// V, value < infeasible; V < least implies V < inf, and for the best value, V <= 0 does and
+// value < best (<= infeasible) implies value < infeasible. The least V's value is found again
+// only where it is used (no pair with V <= 0), from the same lanes.
+template <class Pairs>
+DPEM_LANES_INLINE LevelMinimum LevelOverPairs(const Pairs& pairs, int64_t count,
+                                              double infeasible) {
+  const Vec zero = Splat(0.0), four = Splat(4.0), ceiling = Splat(infeasible);
+  Vec best = ceiling, best_index = Splat(-1.0);
+  Vec least = Splat(kInf), least_index = Splat(-1.0);
+  Vec index = Vec{0.0, 1.0, 2.0, 3.0};
+  for (int64_t p = 0; p < count; p += 4) {
+    const LevelGroup r = pairs.At(p);
+    const Mask in = r.ok & (r.jv < ceiling);
+    const Mask lower = in & (r.value < ceiling) & (r.level < least);
+    least = lower ? r.level : least;
+    least_index = lower ? index : least_index;
+    const Mask better = in & (r.level <= zero) & (r.value < best);
+    best = better ? r.value : best;
+    best_index = better ? index : best_index;
+    index += four;
+  }
   LevelMinimum m(infeasible, kInf);
   const Pick b = Least(best, best_index, best_index >= zero, best);
   if (b.index >= 0) {
@@ -179,6 +206,7 @@ DPEM_LANES_INLINE LevelMinimum LevelResult(const Vec& best, const Vec& best_inde
   if (l.index >= 0) {
     m.least_level = l.value;
     m.least_p = l.index;
+    if (m.best_p < 0) m.least_level_value = pairs.At(l.index & ~int64_t{3}).value[l.index & 3];
   }
   return m;
 }
