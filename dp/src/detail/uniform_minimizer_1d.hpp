@@ -66,17 +66,23 @@ class UniformMinimizer1D {
       plain_cells_ = AllFiniteAndNoNegativeZero(table, kernel_.last + 1);
       paired_table_ = table;
       paired_stage_ = k_next;
+      range_increment_ = nullptr;  // a new stage's shifts
     }
     kernel_.plain_cells = plain_cells_;
     kernel_.cell_pairs = cell_pairs_.data();
     kernel_.line = line != nullptr;
-    if (line != nullptr) {
-      ClearCells(axis.points().data(), axis.size(), line->lower, line->upper,
-                 &kernel_.first_clear_cell, &kernel_.last_clear_cell);
+    // The clear cells of the stage's lines, once per stage and thread (a NaN line never
+    // compares equal, and is scanned each time).
+    if (line != nullptr && !(line->lower == clear_lower_ && line->upper == clear_upper_)) {
+      ClearCells(axis.points().data(), axis.size(), line->lower, line->upper, &first_clear_cell_,
+                 &last_clear_cell_);
+      clear_lower_ = line->lower;
+      clear_upper_ = line->upper;
     }
+    kernel_.first_clear_cell = first_clear_cell_;
+    kernel_.last_clear_cell = last_clear_cell_;
     clear_kernel_ = kernel_;
     clear_kernel_.line = false;
-    range_increment_ = nullptr;
     line_ = line;
     return true;
   }
@@ -189,6 +195,9 @@ class UniformMinimizer1D {
   const LineStage* line_ = nullptr;
   // ClearOfTheLines' range of the usable increments of the stage's shifts (`range_increment_`).
   mutable const double* range_increment_ = nullptr;
+  // The lines ClearCells last scanned, and its cells.
+  double clear_lower_ = __builtin_nan(""), clear_upper_ = __builtin_nan("");
+  int first_clear_cell_ = 0, last_clear_cell_ = -1;
   mutable double least_increment_ = 0.0, largest_increment_ = 0.0;
   std::vector<double> cell_pairs_;
   const double* paired_table_ = nullptr;
